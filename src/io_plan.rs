@@ -12,6 +12,7 @@ use pymesh_io::{
 };
 
 use crate::cli::OutputArgs;
+use crate::mapped::{Bytes, read_file};
 
 /// A mesh read from a file or stdin.
 pub struct Loaded {
@@ -91,9 +92,9 @@ pub fn read_data(path: &Path, format: Option<&str>) -> Result<LoadedData> {
             .lock()
             .read_to_end(&mut buf)
             .context("<stdin>: cannot read")?;
-        buf
+        Bytes::Owned(buf)
     } else {
-        std::fs::read(path).map_err(|e| anyhow!("{shown}: cannot read: {e}"))?
+        read_file(path).map_err(|e| anyhow!("{shown}: cannot read: {e}"))?
     };
     let format = match format {
         Some(name) => parse_format(name)?,
@@ -122,8 +123,7 @@ pub fn read_data(path: &Path, format: Option<&str>) -> Result<LoadedData> {
         .map(str::to_ascii_lowercase);
     if format == Format::Node && !stdin && matches!(ext.as_deref(), Some("ele" | "face")) {
         let node = path.with_extension("node");
-        bytes =
-            std::fs::read(&node).map_err(|e| anyhow!("{}: cannot read: {e}", node.display()))?;
+        bytes = read_file(&node).map_err(|e| anyhow!("{}: cannot read: {e}", node.display()))?;
         name = node.display().to_string();
     }
     let base = path.to_path_buf();

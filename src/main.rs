@@ -6,6 +6,7 @@
 mod cli;
 mod commands;
 mod io_plan;
+mod mapped;
 mod progress;
 mod report;
 

@@ -33,10 +33,12 @@ mod msh;
 mod obj;
 mod off;
 mod ply;
+mod ply_fast;
 mod poly;
 mod stl;
 mod tetgen;
 mod text;
+mod weld;
 mod wire;
 
 pub use error::IoError;

@@ -446,6 +446,11 @@ pub(crate) fn read(
     _opts: &ReadOptions,
     info: &mut ReadInfo,
 ) -> Result<Mesh, IoError> {
+    read_with(bytes, info, true)
+}
+
+/// [`read`], with the binary fast path allowed or not (the tests compare both).
+fn read_with(bytes: &[u8], info: &mut ReadInfo, fast: bool) -> Result<Mesh, IoError> {
     let b = strip_bom(bytes);
     let first = b.split(|&c| c == b'\n').next().unwrap_or(b"");
     if first.trim_ascii_end() != b"ply" {
@@ -505,6 +510,9 @@ pub(crate) fn read(
         }
     }
 
+    if fast && let Some(mesh) = crate::ply_fast::read(b, body_start, &header, info) {
+        return Ok(mesh);
+    }
     let mut elements: Vec<Element> = Vec::new();
     let mut nv_known: Option<usize> = None;
     let mut lines = BodyLines {
@@ -1393,6 +1401,208 @@ mod tests {
 
     fn rd(b: &[u8]) -> Result<(Mesh, ReadInfo), IoError> {
         read_mesh(b, Format::Ply, &ReadOptions::default())
+    }
+
+    /// Both paths of the reader on the same bytes: the same mesh and report, or the
+    /// same error.
+    fn same_both_ways(b: &[u8]) -> bool {
+        let (mut i1, mut i2) = (ReadInfo::default(), ReadInfo::default());
+        let fast = read_with(b, &mut i1, true);
+        let slow = read_with(b, &mut i2, false);
+        match (fast, slow) {
+            (Ok(f), Ok(s)) => {
+                assert_eq!(f, s);
+                assert_eq!(i1, i2);
+                true
+            }
+            (Err(f), Err(s)) => {
+                assert_eq!(f.to_string(), s.to_string());
+                false
+            }
+            (f, s) => panic!("fast {f:?} vs general {s:?}"),
+        }
+    }
+
+    /// A binary PLY with the given vertex and face property declarations and records.
+    fn binary(big: bool, vprops: &str, nv: usize, fprops: &str, nf: usize, body: &[u8]) -> Vec<u8> {
+        let enc = if big {
+            "binary_big_endian"
+        } else {
+            "binary_little_endian"
+        };
+        let mut h = format!("ply\nformat {enc} 1.0\nelement vertex {nv}\n{vprops}");
+        if !fprops.is_empty() {
+            h += &format!("element face {nf}\n{fprops}");
+        }
+        h += "end_header\n";
+        let mut b = h.into_bytes();
+        b.extend_from_slice(body);
+        b
+    }
+
+    #[test]
+    fn binary_fast_path_agrees_with_the_record_loop() {
+        // Layouts: types, property order, byte order, quads, 2D, extra properties.
+        struct Case {
+            vprops: &'static str,
+            fprops: &'static str,
+            vrec: fn(usize, bool) -> Vec<u8>,
+            frec: fn(usize, bool) -> Vec<u8>,
+            nv: usize,
+            nf: usize,
+        }
+        fn e<const N: usize>(big: bool, x: [u8; N]) -> [u8; N] {
+            let mut x = x;
+            if big {
+                x.reverse();
+            }
+            x
+        }
+        fn v_double(i: usize, big: bool) -> Vec<u8> {
+            [i as f64 * 0.1, 1.0 / (i as f64 + 3.0), -(i as f64)]
+                .iter()
+                .flat_map(|x| e(big, x.to_le_bytes()))
+                .collect()
+        }
+        fn v_float_extra(i: usize, big: bool) -> Vec<u8> {
+            let mut r = vec![(i * 7 % 256) as u8];
+            for x in [i as f32, 0.5, -2.25] {
+                r.extend(e(big, x.to_le_bytes()));
+            }
+            r.extend(e(big, (i as i16 - 3).to_le_bytes()));
+            r
+        }
+        fn v_2d(i: usize, big: bool) -> Vec<u8> {
+            [i as f32, (i * i) as f32]
+                .iter()
+                .flat_map(|x| e(big, x.to_le_bytes()))
+                .collect()
+        }
+        fn f_tri(i: usize, big: bool) -> Vec<u8> {
+            let mut r = vec![3u8];
+            for v in [i % 5, (i + 1) % 5, (i + 2) % 5] {
+                r.extend(e(big, (v as i32).to_le_bytes()));
+            }
+            r
+        }
+        fn f_quad_props(i: usize, big: bool) -> Vec<u8> {
+            let mut r = e(big, (i as f32 * 0.5).to_le_bytes()).to_vec();
+            r.extend(e(big, 4u16.to_le_bytes()));
+            for v in [i % 5, (i + 1) % 5, (i + 2) % 5, (i + 3) % 5] {
+                r.extend(e(big, (v as u32).to_le_bytes()));
+            }
+            r.push(i as u8);
+            r
+        }
+        let cases = [
+            Case {
+                vprops: "property double x\nproperty double y\nproperty double z\n",
+                fprops: "property list uchar int vertex_indices\n",
+                vrec: v_double,
+                frec: f_tri,
+                nv: 5,
+                nf: 6,
+            },
+            Case {
+                vprops: "property uchar red\nproperty float x\nproperty float y\nproperty float z\nproperty short q\n",
+                fprops: "property float w\nproperty list ushort uint vertex_index\nproperty uchar label\n",
+                vrec: v_float_extra,
+                frec: f_quad_props,
+                nv: 5,
+                nf: 4,
+            },
+            Case {
+                vprops: "property float x\nproperty float y\n",
+                fprops: "property list uchar int vertex_indices\n",
+                vrec: v_2d,
+                frec: f_tri,
+                nv: 5,
+                nf: 3,
+            },
+            Case {
+                vprops: "property double x\nproperty double y\nproperty double z\n",
+                fprops: "",
+                vrec: v_double,
+                frec: f_tri,
+                nv: 5,
+                nf: 0,
+            },
+        ];
+        let mut fast_ok = 0;
+        for c in &cases {
+            for big in [false, true] {
+                let mut body = Vec::new();
+                for i in 0..c.nv {
+                    body.extend((c.vrec)(i, big));
+                }
+                for i in 0..c.nf {
+                    body.extend((c.frec)(i, big));
+                }
+                let good = binary(big, c.vprops, c.nv, c.fprops, c.nf, &body);
+                let hits = crate::ply_fast::HITS.with(|h| h.get());
+                assert!(same_both_ways(&good));
+                // The fast path really ran on the good file.
+                fast_ok += crate::ply_fast::HITS.with(|h| h.get()) - hits;
+                let mut trailing = good.clone();
+                trailing.extend_from_slice(b"xyz");
+                assert!(same_both_ways(&trailing));
+                // Every truncation and many single-byte changes of the body: NaNs,
+                // out-of-range indices, wrong list counts, short files.
+                let head = good.len() - body.len();
+                for n in head..good.len() {
+                    same_both_ways(&good[..n]);
+                }
+                let mut state = 7u64;
+                for _ in 0..400 {
+                    state = state
+                        .wrapping_mul(6364136223846793005)
+                        .wrapping_add(1442695040888963407);
+                    let mut b = good.clone();
+                    let at = head + (state >> 33) as usize % body.len();
+                    b[at] = [0u8, 0xff, 0x7f, 0x80, 3, 4, 5, 0xc0][(state >> 20) as usize % 8];
+                    same_both_ways(&b);
+                }
+            }
+        }
+        assert_eq!(fast_ok, 8);
+    }
+
+    #[test]
+    fn binary_fast_path_agrees_on_the_corpus() {
+        let dir = std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../../shared/corpus"
+        ));
+        if !dir.join("MANIFEST.tsv").is_file() {
+            println!("corpus not found at {}; skipping", dir.display());
+            return;
+        }
+        let mut files = Vec::new();
+        let mut dirs = vec![dir.to_path_buf()];
+        while let Some(d) = dirs.pop() {
+            for e in std::fs::read_dir(d).unwrap().flatten() {
+                let p = e.path();
+                if p.is_dir() {
+                    dirs.push(p);
+                } else {
+                    files.push(p);
+                }
+            }
+        }
+        let hits = crate::ply_fast::HITS.with(|h| h.get());
+        let mut n = 0;
+        for f in files {
+            if f.extension().is_some_and(|e| e.eq_ignore_ascii_case("ply")) {
+                let b = std::fs::read(&f).unwrap();
+                same_both_ways(&b);
+                n += 1;
+            }
+        }
+        assert!(n > 0);
+        println!(
+            "{n} corpus PLY files, {} through the fast path",
+            crate::ply_fast::HITS.with(|h| h.get()) - hits
+        );
     }
 
     const TET: &str = "ply\nformat ascii 1.0\ncomment x\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\n\

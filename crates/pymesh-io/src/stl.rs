@@ -16,14 +16,15 @@
 //! ("solid pymesh", real unit facet normals, "endsolid pymesh"). Quads are split
 //! (0,1,2),(0,2,3); 2D meshes get z = 0; voxels are not written.
 
-use std::collections::HashMap;
 use std::io::Write;
 
 use pymesh_core::Mesh;
+use rayon::prelude::*;
 
 use crate::error::{IoError, quote};
 use crate::obj::write_num;
 use crate::text::{Lexer, number, parse_f32, strip_bom};
+use crate::weld::{Corners, Key, key, weld};
 use crate::{ReadInfo, ReadOptions, WriteOptions};
 
 const HEADER: usize = 84;
@@ -60,180 +61,25 @@ pub(crate) fn looks_ascii(b: &[u8]) -> bool {
         || head.windows(8).any(|w| w.eq_ignore_ascii_case(b"endsolid"))
 }
 
-/// A fast hasher for packed positions. SipHash (std's default) dominated the read time;
-/// this folded multiply is several times faster. Its seed comes from std's random
-/// state, so colliding inputs cannot be prepared in advance; the seed only affects
-/// lookup speed, never the output (ids follow first appearance).
-#[derive(Clone, Copy)]
-struct PositionHash(u64);
-
-impl Default for PositionHash {
-    fn default() -> Self {
-        use std::hash::BuildHasher;
-        PositionHash(std::collections::hash_map::RandomState::new().hash_one(0x5eed_u64))
+/// Welded corners: the mesh and what the report says about it.
+fn welded(keys: &(impl Corners + ?Sized), info: &mut ReadInfo) -> Result<Mesh, IoError> {
+    let corners = keys.len();
+    if corners > u32::MAX as usize {
+        return Err(IoError::malformed(format!(
+            "{corners} corners: more than 32-bit vertex ids can index"
+        )));
     }
-}
-
-impl std::hash::BuildHasher for PositionHash {
-    type Hasher = PositionHasher;
-    fn build_hasher(&self) -> PositionHasher {
-        PositionHasher {
-            seed: self.0,
-            state: 0,
-        }
+    let (vertices, faces) = weld(keys);
+    info.num_input_faces = corners / 3;
+    if corners > 0 {
+        info.face_arities.insert(3, corners / 3);
     }
-}
-
-struct PositionHasher {
-    seed: u64,
-    state: u64,
-}
-
-fn fold_mul(a: u64, b: u64) -> u64 {
-    let m = u128::from(a) * u128::from(b);
-    (m as u64) ^ ((m >> 64) as u64)
-}
-
-impl std::hash::Hasher for PositionHasher {
-    fn finish(&self) -> u64 {
-        self.state
-    }
-
-    fn write(&mut self, bytes: &[u8]) {
-        for &b in bytes {
-            self.state = fold_mul(self.state ^ u64::from(b) ^ self.seed, 0x9E37_79B9_7F4A_7C15);
-        }
-    }
-
-    fn write_u128(&mut self, v: u128) {
-        let (lo, hi) = (v as u64, (v >> 64) as u64);
-        let h = fold_mul(lo ^ self.seed, 0x9E37_79B9_7F4A_7C15 ^ hi);
-        self.state = fold_mul(h ^ hi, 0xD6E8_FEB8_6659_FD93 ^ self.seed);
-    }
-}
-
-/// The welder splits positions into this many shards (by hash), each welded on its own.
-const SHARD_BITS: u32 = 6;
-
-/// Exact-position welding of `f32` corners, ids in first-appearance order.
-///
-/// One big hash table of every position misses the CPU cache on every probe; so the
-/// corners are first grouped by a hash of their position into 64 shards (a counting
-/// sort), each shard is welded with its own small table (in parallel), and the unique
-/// positions are then numbered by their first corner. The result does not depend on
-/// the shards or the thread count.
-struct Welder {
-    keys: Vec<u128>,
-}
-
-/// A position's key: the bits of its three `f32`s (-0.0 taken as +0.0).
-fn position_key(p: [f32; 3]) -> u128 {
-    // -0.0 + 0.0 == +0.0: equal positions get equal bits.
-    let [x, y, z] = p.map(|c| (c + 0.0).to_bits());
-    u128::from(x) | (u128::from(y) << 32) | (u128::from(z) << 64)
-}
-
-impl Welder {
-    fn with_capacity(facets: usize) -> Self {
-        Welder {
-            keys: Vec::with_capacity(facets * 3),
-        }
-    }
-
-    fn corner(&mut self, p: [f32; 3]) {
-        self.keys.push(position_key(p));
-    }
-
-    fn finish(self, info: &mut ReadInfo) -> Mesh {
-        let corners = self.keys.len();
-        let (vertices, faces) = weld(&self.keys);
-        info.num_input_faces = corners / 3;
-        if corners > 0 {
-            info.face_arities.insert(3, corners / 3);
-        }
-        info.welded = Some((corners, vertices.len() / 3));
-        Mesh {
-            vertices,
-            faces,
-            ..Mesh::empty(3)
-        }
-    }
-}
-
-/// Welds position keys: `(vertices #V×3, one vertex id per key)`.
-fn weld(keys: &[u128]) -> (Vec<f64>, Vec<u32>) {
-    use rayon::prelude::*;
-    use std::hash::BuildHasher;
-    let n = keys.len();
-    let hasher = PositionHash::default();
-    let shards = 1usize << SHARD_BITS;
-    let shard: Vec<u8> = keys
-        .par_iter()
-        .with_min_len(1 << 16)
-        .map(|k| (hasher.hash_one(k) >> (64 - SHARD_BITS)) as u8)
-        .collect();
-    // Corner indices grouped by shard, in corner order within each shard.
-    let mut offsets = vec![0usize; shards + 1];
-    for &s in &shard {
-        offsets[s as usize + 1] += 1;
-    }
-    for i in 0..shards {
-        offsets[i + 1] += offsets[i];
-    }
-    let mut fill = offsets.clone();
-    let mut order = vec![0u32; n];
-    for (c, &s) in shard.iter().enumerate() {
-        order[fill[s as usize]] = c as u32;
-        fill[s as usize] += 1;
-    }
-    // Per shard: a local id per corner of the shard, and the first corner of each position.
-    let welded: Vec<(Vec<u32>, Vec<u32>)> = (0..shards)
-        .into_par_iter()
-        .map(|s| {
-            let list = &order[offsets[s]..offsets[s + 1]];
-            let mut map: HashMap<u128, u32, PositionHash> =
-                HashMap::with_capacity_and_hasher(list.len() / 4 + 1, hasher);
-            let mut local = Vec::with_capacity(list.len());
-            let mut firsts = Vec::new();
-            for &c in list {
-                let next = firsts.len() as u32;
-                let id = *map.entry(keys[c as usize]).or_insert_with(|| {
-                    firsts.push(c);
-                    next
-                });
-                local.push(id);
-            }
-            (local, firsts)
-        })
-        .collect();
-    // Global ids: positions in order of their first corner.
-    let mut uniques: Vec<(u32, u32, u32)> = welded
-        .iter()
-        .enumerate()
-        .flat_map(|(s, (_, firsts))| {
-            firsts
-                .iter()
-                .enumerate()
-                .map(move |(l, &c)| (c, s as u32, l as u32))
-        })
-        .collect();
-    uniques.par_sort_unstable();
-    let mut remap: Vec<Vec<u32>> = welded.iter().map(|(_, f)| vec![0; f.len()]).collect();
-    let mut vertices = Vec::with_capacity(3 * uniques.len());
-    for (g, &(c, s, l)) in uniques.iter().enumerate() {
-        remap[s as usize][l as usize] = g as u32;
-        let k = keys[c as usize];
-        for shift in [0, 32, 64] {
-            vertices.push(f64::from(f32::from_bits((k >> shift) as u32)));
-        }
-    }
-    let mut faces = vec![0u32; n];
-    for (s, (local, _)) in welded.iter().enumerate() {
-        for (&c, &l) in order[offsets[s]..offsets[s + 1]].iter().zip(local) {
-            faces[c as usize] = remap[s][l as usize];
-        }
-    }
-    (vertices, faces)
+    info.welded = Some((corners, vertices.len() / 3));
+    Ok(Mesh {
+        vertices,
+        faces,
+        ..Mesh::empty(3)
+    })
 }
 
 pub(crate) fn read(
@@ -274,33 +120,57 @@ fn read_binary(b: &[u8], info: &mut ReadInfo) -> Result<Mesh, IoError> {
         info.notes
             .push(format!("ignored {trailing} bytes after the last facet"));
     }
-    let mut weld = Welder::with_capacity(n);
-    let mut attr = 0usize;
-    for (i, rec) in b[HEADER..HEADER + n * RECORD]
-        .chunks_exact(RECORD)
+    // Checked in parallel chunks; the first bad coordinate in file order is reported.
+    const FACETS: usize = 1 << 14;
+    let recs = &b[HEADER..HEADER + n * RECORD];
+    let results: Vec<Result<usize, IoError>> = recs
+        .par_chunks(RECORD * FACETS)
         .enumerate()
-    {
-        let f = |k: usize| f32::from_le_bytes([rec[k], rec[k + 1], rec[k + 2], rec[k + 3]]);
-        for c in 0..3 {
-            let base = 12 + 12 * c;
-            let p = [f(base), f(base + 4), f(base + 8)];
-            if let Some(k) = p.iter().position(|x| !x.is_finite()) {
-                return Err(IoError::binary(
-                    (HEADER + i * RECORD + base + 4 * k) as u64,
-                    format!("facet {i} has a non-finite coordinate ({})", p[k]),
-                ));
+        .map(|(chunk, recs)| {
+            let mut attr = 0usize;
+            for (j, rec) in recs.chunks_exact(RECORD).enumerate() {
+                for k in 0..9 {
+                    let at = 12 + 4 * k;
+                    let x = f32::from_le_bytes([rec[at], rec[at + 1], rec[at + 2], rec[at + 3]]);
+                    if !x.is_finite() {
+                        let i = chunk * FACETS + j;
+                        return Err(IoError::binary(
+                            (HEADER + i * RECORD + at) as u64,
+                            format!("facet {i} has a non-finite coordinate ({x})"),
+                        ));
+                    }
+                }
+                attr += usize::from(rec[48] != 0 || rec[49] != 0);
             }
-            weld.corner(p);
-        }
-        if rec[48] != 0 || rec[49] != 0 {
-            attr += 1;
-        }
+            Ok(attr)
+        })
+        .collect();
+    let mut attr = 0usize;
+    for r in results {
+        attr += r?;
     }
     if attr > 0 {
         info.dropped
             .push(format!("facet attribute bytes (nonzero on {attr} facets)"));
     }
-    Ok(weld.finish(info))
+    welded(&BinaryCorners(recs), info)
+}
+
+/// The corners of binary STL records, read where they lie.
+struct BinaryCorners<'a>(&'a [u8]);
+
+impl Corners for BinaryCorners<'_> {
+    fn len(&self) -> usize {
+        self.0.len() / RECORD * 3
+    }
+
+    #[inline]
+    fn key(&self, c: usize) -> Key {
+        let at = c / 3 * RECORD + 12 + c % 3 * 12;
+        let r = &self.0[at..at + 12];
+        let f = |k: usize| f32::from_le_bytes([r[k], r[k + 1], r[k + 2], r[k + 3]]);
+        key([f(0), f(4), f(8)])
+    }
 }
 
 fn keyword(lx: &mut Lexer, kw: &str) -> Result<usize, IoError> {
@@ -316,7 +186,7 @@ fn keyword(lx: &mut Lexer, kw: &str) -> Result<usize, IoError> {
 
 fn read_ascii(b: &[u8], info: &mut ReadInfo) -> Result<Mesh, IoError> {
     let mut lx = Lexer::new(b, false);
-    let mut weld = Welder::with_capacity(0);
+    let mut keys: Vec<Key> = Vec::new();
     let mut solids = 0usize;
     while let Some(t) = lx.next_tok() {
         if !t.s.eq_ignore_ascii_case(b"solid") {
@@ -388,7 +258,7 @@ fn read_ascii(b: &[u8], info: &mut ReadInfo) -> Result<Mesh, IoError> {
                 }
                 k += 1;
                 if k <= 3 {
-                    weld.corner(p);
+                    keys.push(key(p));
                 }
             }
             if k != 3 {
@@ -407,7 +277,7 @@ fn read_ascii(b: &[u8], info: &mut ReadInfo) -> Result<Mesh, IoError> {
         info.notes
             .push(format!("{solids} solids merged into one mesh"));
     }
-    Ok(weld.finish(info))
+    welded(&keys[..], info)
 }
 
 /// Triangles to write: quads split (0,1,2),(0,2,3).

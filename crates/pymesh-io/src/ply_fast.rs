@@ -1,0 +1,334 @@
+//! The fast path of binary PLY: fixed-size records decoded in parallel, straight into
+//! the mesh's arrays.
+//!
+//! Most binary PLY files are one `vertex` element of scalars and one `face` element
+//! whose only list is its index list, every list of the same length (3 or 4). Their
+//! records then all have one size, so chunks of records can be decoded independently
+//! (in parallel) into `vertices` and `faces`, with no per-value `f64` column in
+//! between. Any file of another shape (or with an error to report) goes through the
+//! general record loop of `ply.rs`, and the tests check that both give the same mesh,
+//! report and errors.
+
+use ply_rs_bw::ply::{Encoding, Header, PropertyType, ScalarType};
+use pymesh_core::{Domain, Mesh};
+use rayon::prelude::*;
+
+use crate::ReadInfo;
+
+/// Records per parallel chunk.
+const CHUNK: usize = 1 << 14;
+
+/// Where one scalar lies in a record, and how to decode it.
+#[derive(Clone, Copy)]
+struct Field {
+    offset: usize,
+    ty: Ty,
+}
+
+#[derive(Clone, Copy, PartialEq)]
+enum Ty {
+    I8,
+    U8,
+    I16,
+    U16,
+    I32,
+    U32,
+    F32,
+    F64,
+}
+
+impl Ty {
+    fn of(t: &ScalarType) -> Ty {
+        match t {
+            ScalarType::Char => Ty::I8,
+            ScalarType::UChar => Ty::U8,
+            ScalarType::Short => Ty::I16,
+            ScalarType::UShort => Ty::U16,
+            ScalarType::Int => Ty::I32,
+            ScalarType::UInt => Ty::U32,
+            ScalarType::Float => Ty::F32,
+            ScalarType::Double => Ty::F64,
+        }
+    }
+
+    fn size(self) -> usize {
+        match self {
+            Ty::I8 | Ty::U8 => 1,
+            Ty::I16 | Ty::U16 => 2,
+            Ty::I32 | Ty::U32 | Ty::F32 => 4,
+            Ty::F64 => 8,
+        }
+    }
+
+    fn is_int(self) -> bool {
+        !matches!(self, Ty::F32 | Ty::F64)
+    }
+}
+
+/// Decodes a scalar of type `ty` from the front of `b` (which holds enough bytes).
+#[inline(always)]
+fn get(b: &[u8], ty: Ty, big: bool) -> f64 {
+    macro_rules! num {
+        ($t:ty, $n:expr) => {{
+            let raw: [u8; $n] = b[..$n].try_into().expect("record size checked");
+            f64::from(if big {
+                <$t>::from_be_bytes(raw)
+            } else {
+                <$t>::from_le_bytes(raw)
+            })
+        }};
+    }
+    match ty {
+        Ty::I8 => num!(i8, 1),
+        Ty::U8 => num!(u8, 1),
+        Ty::I16 => num!(i16, 2),
+        Ty::U16 => num!(u16, 2),
+        Ty::I32 => num!(i32, 4),
+        Ty::U32 => num!(u32, 4),
+        Ty::F32 => num!(f32, 4),
+        Ty::F64 => num!(f64, 8),
+    }
+}
+
+/// Decodes an index (an integer type) exactly, widened to `i64`.
+#[inline(always)]
+fn get_index(b: &[u8], ty: Ty, big: bool) -> i64 {
+    macro_rules! num {
+        ($t:ty, $n:expr) => {{
+            let raw: [u8; $n] = b[..$n].try_into().expect("record size checked");
+            i64::from(if big {
+                <$t>::from_be_bytes(raw)
+            } else {
+                <$t>::from_le_bytes(raw)
+            })
+        }};
+    }
+    match ty {
+        Ty::I8 => num!(i8, 1),
+        Ty::U8 => num!(u8, 1),
+        Ty::I16 => num!(i16, 2),
+        Ty::U16 => num!(u16, 2),
+        Ty::I32 => num!(i32, 4),
+        Ty::U32 => num!(u32, 4),
+        // Not reached: only integer index types take the fast path.
+        Ty::F32 | Ty::F64 => -1,
+    }
+}
+
+/// The record layout of an element of scalars: `(fields by name, record size)`.
+fn scalar_layout(e: &ply_rs_bw::ply::ElementDef) -> Option<(Vec<(String, Field)>, usize)> {
+    let mut at = 0;
+    let mut fields = Vec::new();
+    for p in e.properties.values() {
+        let PropertyType::Scalar(t) = &p.data_type else {
+            return None;
+        };
+        let ty = Ty::of(t);
+        fields.push((p.name.clone(), Field { offset: at, ty }));
+        at += ty.size();
+    }
+    Some((fields, at))
+}
+
+/// Reads the body when the file has the common shape; `None` sends it to the general
+/// loop (which also reports every error the fast path would meet: a bad record is
+/// detected here and the general loop then names it).
+pub(crate) fn read(
+    b: &[u8],
+    body_start: usize,
+    header: &Header,
+    info: &mut ReadInfo,
+) -> Option<Mesh> {
+    let big = match header.encoding {
+        Encoding::BinaryLittleEndian => false,
+        Encoding::BinaryBigEndian => true,
+        Encoding::Ascii => return None,
+    };
+    let elements: Vec<_> = header.elements.values().collect();
+    let (ve, fe) = match elements.as_slice() {
+        [v] if v.name == "vertex" => (*v, None),
+        [v, f] if v.name == "vertex" && f.name == "face" => (*v, Some(*f)),
+        _ => return None,
+    };
+    if ve.properties.is_empty() {
+        return None;
+    }
+    let (vfields, vsize) = scalar_layout(ve)?;
+    let field = |n: &str| vfields.iter().find(|(name, _)| name == n).map(|f| f.1);
+    let (x, y, z) = (field("x")?, field("y")?, field("z"));
+    let nv = ve.count;
+    let body = &b[body_start..];
+    let vbytes = nv.checked_mul(vsize)?;
+    if body.len() < vbytes {
+        return None;
+    }
+    let dim = if z.is_some() { 3 } else { 2 };
+    let coords: Vec<Field> = [Some(x), Some(y), z].into_iter().flatten().collect();
+
+    // Vertices: decode and check every coordinate in parallel chunks.
+    let mut vertices = vec![0f64; nv * dim];
+    let ok = vertices
+        .par_chunks_mut(CHUNK * dim)
+        .zip(body[..vbytes].par_chunks(CHUNK * vsize))
+        .all(|(out, recs)| {
+            for (o, r) in out.chunks_exact_mut(dim).zip(recs.chunks_exact(vsize)) {
+                for (o, f) in o.iter_mut().zip(&coords) {
+                    let v = get(&r[f.offset..], f.ty, big);
+                    if !v.is_finite() {
+                        return false;
+                    }
+                    *o = v;
+                }
+            }
+            true
+        });
+    if !ok {
+        return None;
+    }
+    let mut attrs: Vec<(String, Domain, usize, Vec<f64>)> = Vec::new();
+    for (name, f) in &vfields {
+        if matches!(name.as_str(), "x" | "y" | "z") {
+            continue;
+        }
+        attrs.push((
+            format!("vertex_{name}"),
+            Domain::Vertex,
+            1,
+            column(&body[..vbytes], vsize, *f, big),
+        ));
+    }
+
+    // Faces: one index list of a fixed length, other properties scalars.
+    let mut faces = Vec::new();
+    let mut vertex_per_face = 3;
+    let mut face_counts = None;
+    let mut rest = &body[vbytes..];
+    if let Some(fe) = fe {
+        let mut at = 0;
+        let mut list = None;
+        let mut ffields = Vec::new();
+        for p in fe.properties.values() {
+            match &p.data_type {
+                PropertyType::Scalar(t) => {
+                    let ty = Ty::of(t);
+                    ffields.push((p.name.clone(), Field { offset: at, ty }));
+                    at += ty.size();
+                }
+                PropertyType::List(c, t) => {
+                    if list.is_some()
+                        || !matches!(p.name.as_str(), "vertex_indices" | "vertex_index")
+                    {
+                        return None;
+                    }
+                    let (c, t) = (Ty::of(c), Ty::of(t));
+                    if !c.is_int() || !t.is_int() {
+                        return None;
+                    }
+                    // The list length is only known from the first record.
+                    list = Some((at, c, t));
+                    at += c.size();
+                }
+            }
+        }
+        let (count_at, count_ty, index_ty) = list?;
+        let nf = fe.count;
+        if nf == 0 {
+            return None;
+        }
+        let first = rest.get(count_at..count_at + count_ty.size())?;
+        let k = get_index(first, count_ty, big);
+        if k != 3 && k != 4 {
+            return None;
+        }
+        let k = k as usize;
+        // Fields after the list move by the list's bytes.
+        let list_bytes = k * index_ty.size();
+        for (_, f) in &mut ffields {
+            if f.offset > count_at {
+                f.offset += list_bytes;
+            }
+        }
+        let fsize = at + list_bytes;
+        let fbytes = nf.checked_mul(fsize)?;
+        if rest.len() < fbytes {
+            return None;
+        }
+        let recs = &rest[..fbytes];
+        let first_index = count_at + count_ty.size();
+        faces = vec![0u32; nf * k];
+        let ok = faces
+            .par_chunks_mut(CHUNK * k)
+            .zip(recs.par_chunks(CHUNK * fsize))
+            .all(|(out, recs)| {
+                for (o, r) in out.chunks_exact_mut(k).zip(recs.chunks_exact(fsize)) {
+                    if get_index(&r[count_at..], count_ty, big) != k as i64 {
+                        return false;
+                    }
+                    for (j, o) in o.iter_mut().enumerate() {
+                        let v = get_index(&r[first_index + j * index_ty.size()..], index_ty, big);
+                        if v < 0 || v as u64 >= nv as u64 {
+                            return false;
+                        }
+                        *o = v as u32;
+                    }
+                }
+                true
+            });
+        if !ok {
+            return None;
+        }
+        for (name, f) in &ffields {
+            attrs.push((
+                format!("face_{name}"),
+                Domain::Face,
+                1,
+                column(recs, fsize, *f, big),
+            ));
+        }
+        vertex_per_face = k;
+        face_counts = Some((k, nf));
+        rest = &rest[fbytes..];
+    }
+    let mut mesh = Mesh {
+        vertices,
+        faces,
+        vertex_per_face,
+        ..Mesh::empty(dim)
+    };
+    for (name, dom, width, vals) in attrs {
+        mesh.set_attribute(&name, dom, width, vals).ok()?;
+    }
+    #[cfg(test)]
+    HITS.with(|h| h.set(h.get() + 1));
+    // The report, only once the fast path cannot fail any more.
+    if let Some((k, nf)) = face_counts {
+        info.num_input_faces += nf;
+        info.face_arities.insert(k, nf);
+    }
+    if !rest.is_empty() {
+        info.notes.push(format!(
+            "ignored {} bytes after the last record",
+            rest.len()
+        ));
+    }
+    Some(mesh)
+}
+
+#[cfg(test)]
+thread_local! {
+    /// Reads that took the fast path on this thread (the tests check it ran).
+    pub(crate) static HITS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+/// One scalar property of every record, as `f64`.
+fn column(recs: &[u8], size: usize, f: Field, big: bool) -> Vec<f64> {
+    let mut out = vec![0f64; recs.len() / size];
+    out.par_chunks_mut(CHUNK)
+        .zip(recs.par_chunks(CHUNK * size))
+        .for_each(|(o, r)| {
+            for (o, r) in o.iter_mut().zip(r.chunks_exact(size)) {
+                *o = get(&r[f.offset..], f.ty, big);
+            }
+        });
+    out
+}
