@@ -33,9 +33,11 @@ use pymesh_core::volume::boundary_faces;
 use pymesh_core::{Domain, Mesh};
 
 use crate::error::{IoError, quote};
-use crate::obj::write_num;
 use crate::poly::{Polygons, spread_rows};
-use crate::text::{Lexer, check_no_nul, coord, parse_f64, parse_i64, strip_bom};
+use crate::text::{
+    Lexer, check_no_nul, coord, parse_f64, parse_i64, push_int, push_num, push_uint, strip_bom,
+    write_rows,
+};
 use crate::{ReadInfo, ReadOptions, WriteOptions};
 
 const KW_DIMENSION: i64 = 3;
@@ -876,21 +878,25 @@ pub(crate) fn write(w: &mut dyn Write, mesh: &Mesh, opts: &WriteOptions) -> Resu
         mesh.dim,
         mesh.num_vertices()
     )?;
-    for (i, v) in mesh.vertices.chunks_exact(mesh.dim).enumerate() {
-        for &x in v {
-            write_num(w, x, opts.float)?;
-            w.write_all(b" ")?;
+    let dim = mesh.dim;
+    write_rows(w, mesh.num_vertices(), |i, b| {
+        for &x in &mesh.vertices[i * dim..(i + 1) * dim] {
+            push_num(b, x, opts.float);
+            b.push(b' ');
         }
-        writeln!(w, "{}", vrefs.as_ref().map_or(0, |r| r[i]))?;
-    }
+        push_int(b, vrefs.as_ref().map_or(0, |r| i64::from(r[i])));
+        b.push(b'\n');
+    })?;
     for sec in &secs {
         writeln!(w, "\n{}\n{}", sec.name, sec.idx.len() / sec.k)?;
-        for (i, e) in sec.idx.chunks_exact(sec.k).enumerate() {
-            for &v in e {
-                write!(w, "{} ", u64::from(v) + 1)?;
+        write_rows(w, sec.idx.len() / sec.k, |i, b| {
+            for &v in &sec.idx[i * sec.k..(i + 1) * sec.k] {
+                push_uint(b, u64::from(v) + 1);
+                b.push(b' ');
             }
-            writeln!(w, "{}", sec.refs.as_ref().map_or(0, |r| r[i]))?;
-        }
+            push_int(b, sec.refs.as_ref().map_or(0, |r| i64::from(r[i])));
+            b.push(b'\n');
+        })?;
     }
     w.write_all(b"\nEnd\n")?;
     buf.flush()?;

@@ -72,7 +72,10 @@ use pymesh_core::volume::boundary_faces;
 use pymesh_core::{Attribute, Domain, Mesh};
 
 use crate::error::{IoError, quote};
-use crate::text::{coord, is_space, number, parse_f64, parse_i64, strip_bom};
+use crate::text::{
+    coord, is_space, number, parse_f64, parse_i64, push_int, push_num, push_uint, strip_bom,
+    write_rows,
+};
 use crate::{MshVersion, ReadInfo, ReadOptions, WriteOptions};
 
 /// Whether the file starts (after whitespace) with `$MeshFormat`.
@@ -1708,6 +1711,12 @@ fn convert(conv: Conv, row: &[f64], out: &mut [f64; 9]) -> usize {
     }
 }
 
+/// A value as binary MSH stores it: doubles, rounded through `f32` with `--float`.
+#[inline]
+fn bin_f64(x: f64, float: bool) -> f64 {
+    if float { f64::from(x as f32) } else { x }
+}
+
 /// A buffered writer for text and little-endian binary.
 struct Out<'w> {
     w: &'w mut dyn Write,
@@ -1720,28 +1729,17 @@ impl Out<'_> {
         self.buf.extend_from_slice(s.as_bytes());
     }
 
-    fn uint(&mut self, v: u64) {
-        let _ = write!(self.buf, "{v}");
-    }
-
     /// A number in ASCII: shortest round trip, exponent outside 1e-5..1e16.
     fn num(&mut self, x: f64) {
-        if self.float {
-            let y = x as f32;
-            let a = y.abs();
-            if a == 0.0 || (1e-5..1e16).contains(&a) || !y.is_finite() {
-                let _ = write!(self.buf, "{y}");
-            } else {
-                let _ = write!(self.buf, "{y:e}");
-            }
-        } else {
-            let a = x.abs();
-            if a == 0.0 || (1e-5..1e16).contains(&a) || !x.is_finite() {
-                let _ = write!(self.buf, "{x}");
-            } else {
-                let _ = write!(self.buf, "{x:e}");
-            }
-        }
+        push_num(&mut self.buf, x, self.float);
+    }
+
+    /// `n` rows formatted by `row` (in parallel, written in order).
+    fn rows(&mut self, n: usize, row: impl Fn(usize, &mut Vec<u8>) + Sync) -> Result<(), IoError> {
+        self.w.write_all(&self.buf)?;
+        self.buf.clear();
+        write_rows(self.w, n, row)?;
+        Ok(())
     }
 
     fn i32(&mut self, v: i32) {
@@ -1750,19 +1748,6 @@ impl Out<'_> {
 
     fn u64(&mut self, v: u64) {
         self.buf.extend_from_slice(&v.to_le_bytes());
-    }
-
-    fn f64(&mut self, x: f64) {
-        let x = if self.float { f64::from(x as f32) } else { x };
-        self.buf.extend_from_slice(&x.to_le_bytes());
-    }
-
-    fn flush_some(&mut self) -> Result<(), IoError> {
-        if self.buf.len() >= 1 << 16 {
-            self.w.write_all(&self.buf)?;
-            self.buf.clear();
-        }
-        Ok(())
     }
 
     fn finish(self) -> Result<(), IoError> {
@@ -1793,6 +1778,7 @@ pub(crate) fn write(w: &mut dyn Write, mesh: &Mesh, opts: &WriteOptions) -> Resu
         )));
     }
     let dim = mesh.dim;
+    let float = opts.float;
     let mut o = Out {
         w,
         buf: Vec::with_capacity(1 << 17),
@@ -1859,36 +1845,33 @@ pub(crate) fn write(w: &mut dyn Write, mesh: &Mesh, opts: &WriteOptions) -> Resu
                 o.i32(1);
                 o.i32(0);
                 o.u64(nv as u64);
-                for i in 0..nv {
-                    o.u64(i as u64 + 1);
-                }
-                for i in 0..nv {
+                o.rows(nv, |i, b| {
+                    b.extend_from_slice(&(i as u64 + 1).to_le_bytes())
+                })?;
+                o.rows(nv, |i, b| {
                     for x in xyz(i) {
-                        o.f64(x);
+                        b.extend_from_slice(&bin_f64(x, float).to_le_bytes());
                     }
-                    o.flush_some()?;
-                }
+                })?;
             }
             o.text("\n");
         } else {
             let _ = writeln!(o.buf, "{blocks} {nv} {lo_tag} {hi_tag}");
             if nv > 0 {
                 let _ = writeln!(o.buf, "{edim} 1 0 {nv}");
-                for i in 0..nv {
-                    o.uint(i as u64 + 1);
-                    o.text("\n");
-                    o.flush_some()?;
-                }
-                for i in 0..nv {
+                o.rows(nv, |i, b| {
+                    push_uint(b, i as u64 + 1);
+                    b.push(b'\n');
+                })?;
+                o.rows(nv, |i, b| {
                     let [x, y, z] = xyz(i);
-                    o.num(x);
-                    o.text(" ");
-                    o.num(y);
-                    o.text(" ");
-                    o.num(z);
-                    o.text("\n");
-                    o.flush_some()?;
-                }
+                    push_num(b, x, float);
+                    b.push(b' ');
+                    push_num(b, y, float);
+                    b.push(b' ');
+                    push_num(b, z, float);
+                    b.push(b'\n');
+                })?;
             }
         }
         o.text("$EndNodes\n$Elements\n");
@@ -1903,50 +1886,47 @@ pub(crate) fn write(w: &mut dyn Write, mesh: &Mesh, opts: &WriteOptions) -> Resu
                 o.i32(1);
                 o.i32(etype);
                 o.u64(ne as u64);
-                for (i, e) in conn.chunks_exact(k).enumerate() {
-                    o.u64(i as u64 + 1);
-                    for &v in e {
-                        o.u64(u64::from(v) + 1);
+                o.rows(ne, |i, b| {
+                    b.extend_from_slice(&(i as u64 + 1).to_le_bytes());
+                    for &v in &conn[i * k..(i + 1) * k] {
+                        b.extend_from_slice(&(u64::from(v) + 1).to_le_bytes());
                     }
-                    o.flush_some()?;
-                }
+                })?;
             }
             o.text("\n");
         } else {
             let _ = writeln!(o.buf, "{blocks} {ne} {lo_tag} {hi_tag}");
             if ne > 0 {
                 let _ = writeln!(o.buf, "{edim} 1 {etype} {ne}");
-                for (i, e) in conn.chunks_exact(k).enumerate() {
-                    o.uint(i as u64 + 1);
-                    for &v in e {
-                        o.text(" ");
-                        o.uint(u64::from(v) + 1);
+                o.rows(ne, |i, b| {
+                    push_uint(b, i as u64 + 1);
+                    for &v in &conn[i * k..(i + 1) * k] {
+                        b.push(b' ');
+                        push_uint(b, u64::from(v) + 1);
                     }
-                    o.text("\n");
-                    o.flush_some()?;
-                }
+                    b.push(b'\n');
+                })?;
             }
         }
         o.text("$EndElements\n");
     } else {
         let _ = write!(o.buf, "$Nodes\n{nv}\n");
-        for i in 0..nv {
-            let [x, y, z] = xyz(i);
+        o.rows(nv, |i, b| {
+            let p = xyz(i);
             if binary {
-                o.i32(i as i32 + 1);
-                o.f64(x);
-                o.f64(y);
-                o.f64(z);
-            } else {
-                o.uint(i as u64 + 1);
-                for c in [x, y, z] {
-                    o.text(" ");
-                    o.num(c);
+                b.extend_from_slice(&(i as i32 + 1).to_le_bytes());
+                for c in p {
+                    b.extend_from_slice(&bin_f64(c, float).to_le_bytes());
                 }
-                o.text("\n");
+            } else {
+                push_uint(b, i as u64 + 1);
+                for c in p {
+                    b.push(b' ');
+                    push_num(b, c, float);
+                }
+                b.push(b'\n');
             }
-            o.flush_some()?;
-        }
+        })?;
         if binary {
             o.text("\n");
         }
@@ -1956,23 +1936,25 @@ pub(crate) fn write(w: &mut dyn Write, mesh: &Mesh, opts: &WriteOptions) -> Resu
             o.i32(ne as i32);
             o.i32(0);
         }
-        for (i, e) in conn.chunks_exact(k).enumerate() {
+        o.rows(ne, |i, b| {
+            let e = &conn[i * k..(i + 1) * k];
             if binary {
-                o.i32(i as i32 + 1);
+                b.extend_from_slice(&(i as i32 + 1).to_le_bytes());
                 for &v in e {
-                    o.i32(v as i32 + 1);
+                    b.extend_from_slice(&(v as i32 + 1).to_le_bytes());
                 }
             } else {
-                o.uint(i as u64 + 1);
-                let _ = write!(o.buf, " {etype} 0");
+                push_uint(b, i as u64 + 1);
+                b.push(b' ');
+                push_int(b, i64::from(etype));
+                b.extend_from_slice(b" 0");
                 for &v in e {
-                    o.text(" ");
-                    o.uint(u64::from(v) + 1);
+                    b.push(b' ');
+                    push_uint(b, u64::from(v) + 1);
                 }
-                o.text("\n");
+                b.push(b'\n');
             }
-            o.flush_some()?;
-        }
+        })?;
         if binary && ne > 0 {
             o.text("\n");
         }
@@ -1987,24 +1969,28 @@ pub(crate) fn write(w: &mut dyn Write, mesh: &Mesh, opts: &WriteOptions) -> Resu
             "${section}\n1\n\"{}\"\n1\n0.0\n3\n0\n{}\n{rows}\n",
             p.name, p.comps
         );
-        let mut row_out = [0.0f64; 9];
-        for (i, row) in p.attr.values.chunks_exact(p.attr.width.max(1)).enumerate() {
-            let n = convert(p.conv, row, &mut row_out);
+        let width = p.attr.width.max(1);
+        o.rows(rows, |i, b| {
+            let mut row_out = [0.0f64; 9];
+            let n = convert(
+                p.conv,
+                &p.attr.values[i * width..(i + 1) * width],
+                &mut row_out,
+            );
             if binary {
-                o.i32(i as i32 + 1);
+                b.extend_from_slice(&(i as i32 + 1).to_le_bytes());
                 for &x in &row_out[..n] {
-                    o.f64(x);
+                    b.extend_from_slice(&bin_f64(x, float).to_le_bytes());
                 }
             } else {
-                o.uint(i as u64 + 1);
+                push_uint(b, i as u64 + 1);
                 for &x in &row_out[..n] {
-                    o.text(" ");
-                    o.num(x);
+                    b.push(b' ');
+                    push_num(b, x, float);
                 }
-                o.text("\n");
+                b.push(b'\n');
             }
-            o.flush_some()?;
-        }
+        })?;
         if binary {
             o.text("\n");
         }

@@ -21,7 +21,9 @@ use pymesh_core::Mesh;
 
 use crate::error::{IoError, quote};
 use crate::poly::Polygons;
-use crate::text::{check_no_nul, coord, is_space, parse_i64, strip_bom};
+use crate::text::{
+    check_no_nul, coord, is_space, parse_i64, push_num, push_uint, strip_bom, write_rows,
+};
 use crate::{ReadInfo, ReadOptions, WriteOptions};
 
 const FREEFORM: &[&[u8]] = &[
@@ -235,21 +237,149 @@ struct Counts {
     recognised: usize,
 }
 
-pub(crate) fn read(
-    bytes: &[u8],
-    _opts: &ReadOptions,
-    info: &mut ReadInfo,
-) -> Result<Mesh, IoError> {
-    let b = strip_bom(bytes);
-    check_no_nul(b, "OBJ")?;
-    let mut lines = Lines { b, pos: 0, line: 0 };
-    let mut verts: Vec<f64> = Vec::new();
-    let mut dim: Option<(usize, usize)> = None; // (dim, line that set it)
-    let mut polys = Polygons::new();
-    let mut corners: Vec<u32> = Vec::new();
-    let mut pending: Vec<Pending> = Vec::new();
-    let mut c = Counts::default();
+impl Counts {
+    /// Adds the counts of a later chunk.
+    fn merge(&mut self, o: Counts) {
+        self.vt += o.vt;
+        self.vn += o.vn;
+        self.vp += o.vp;
+        self.l += o.l;
+        self.p += o.p;
+        self.g += o.g;
+        self.o += o.o;
+        self.s += o.s;
+        self.usemtl += o.usemtl;
+        self.mtllib += o.mtllib;
+        self.freeform += o.freeform;
+        self.extra_values += o.extra_values;
+        self.small_faces += o.small_faces;
+        self.unknown += o.unknown;
+        self.first_unknown = self.first_unknown.take().or(o.first_unknown);
+        self.recognised += o.recognised;
+    }
+}
 
+/// Bytes per chunk of the parallel parse (the result does not depend on it).
+const CHUNK_BYTES: usize = 1 << 20;
+
+/// Ends of chunks of about [`CHUNK_BYTES`], each just after a newline that ends a
+/// logical line (the physical line before it does not end with a `\` continuation).
+fn chunk_ends(b: &[u8], size: usize) -> Vec<usize> {
+    let mut ends = Vec::new();
+    let mut at = 0;
+    while b.len() - at > size {
+        let mut nl = at + size;
+        let end = loop {
+            match b[nl..].iter().position(|&c| c == b'\n') {
+                None => break b.len(),
+                Some(p) => {
+                    let e = nl + p;
+                    let line_start = b[..e]
+                        .iter()
+                        .rposition(|&c| c == b'\n')
+                        .map_or(0, |q| q + 1);
+                    if !trim(&b[line_start..e]).ends_with(b"\\") {
+                        break e + 1;
+                    }
+                    nl = e + 1;
+                }
+            }
+        };
+        if end >= b.len() {
+            break;
+        }
+        ends.push(end);
+        at = end;
+    }
+    ends.push(b.len());
+    ends
+}
+
+/// What the first pass learns of a chunk: its newlines and its `v`, `vt`, `vn`
+/// statements (so the second pass knows every index's base), and the first vertex's
+/// value count.
+#[derive(Default, Clone, Copy)]
+struct Scan {
+    newlines: usize,
+    v: usize,
+    vt: usize,
+    vn: usize,
+    /// (line, values) of the first `v`.
+    first_v: Option<(usize, usize)>,
+}
+
+fn keyword(text: &[u8]) -> (&[u8], &[u8]) {
+    let text = strip_comment(text);
+    let mut toks = text.split(|&ch| is_space(ch)).filter(|t| !t.is_empty());
+    (toks.next().unwrap_or(b""), text)
+}
+
+fn scan(text: &[u8], line0: usize) -> Scan {
+    let mut s = Scan {
+        newlines: text.iter().filter(|&&c| c == b'\n').count(),
+        ..Scan::default()
+    };
+    let mut lines = Lines {
+        b: text,
+        pos: 0,
+        line: line0,
+    };
+    while let Some((line, text)) = lines.next_line() {
+        let (kw, body) = keyword(&text);
+        match kw {
+            b"v" => {
+                if s.first_v.is_none() {
+                    let n = body
+                        .split(|&ch| is_space(ch))
+                        .filter(|t| !t.is_empty())
+                        .count()
+                        - 1;
+                    s.first_v = Some((line, n));
+                }
+                s.v += 1;
+            }
+            b"vt" => s.vt += 1,
+            b"vn" => s.vn += 1,
+            _ => {}
+        }
+    }
+    s
+}
+
+/// What the second pass gives for a chunk.
+#[derive(Default)]
+struct Part {
+    polys: Polygons,
+    pending: Vec<Pending>,
+    counts: Counts,
+    faces: usize,
+    arities: std::collections::BTreeMap<usize, usize>,
+}
+
+/// Parses one chunk. `before` holds the `v`/`vt`/`vn` counts and the line number
+/// before it, `dim` the first vertex's (dim, line), `verts` the chunk's share of the
+/// vertex array (exactly its `v` statements).
+fn parse_chunk(
+    text: &[u8],
+    before: Scan,
+    dim: Option<(usize, usize)>,
+    verts: &mut [f64],
+) -> Result<Part, IoError> {
+    let mut lines = Lines {
+        b: text,
+        pos: 0,
+        line: before.newlines,
+    };
+    let mut part = Part {
+        polys: Polygons::new(),
+        ..Part::default()
+    };
+    let c = &mut part.counts;
+    c.vt = before.vt;
+    c.vn = before.vn;
+    let d = dim.map_or(3, |d| d.0);
+    let mut filled = 0usize;
+    let mut corners: Vec<u32> = Vec::new();
     while let Some((line, text)) = lines.next_line() {
         let text = strip_comment(&text);
         let mut toks = text.split(|&ch| is_space(ch)).filter(|t| !t.is_empty());
@@ -271,26 +401,26 @@ pub(crate) fn read(
                         format!("vertex has {n} coordinate(s), expected 2 or 3"),
                     ));
                 }
-                let d = n.min(3);
-                match dim {
-                    None => dim = Some((d, line)),
-                    Some((d0, l0)) if d0 != d => {
-                        return Err(IoError::parse(
-                            line,
-                            format!(
-                                "vertex has {d} coordinates but the vertex on line {l0} has {d0}"
-                            ),
-                        ));
-                    }
-                    Some(_) => {}
+                let dn = n.min(3);
+                if let Some((d0, l0)) = dim
+                    && d0 != dn
+                {
+                    return Err(IoError::parse(
+                        line,
+                        format!("vertex has {dn} coordinates but the vertex on line {l0} has {d0}"),
+                    ));
                 }
                 if n > 3 {
                     c.extra_values += 1;
                 }
-                verts.extend_from_slice(&xyz[..d]);
+                let out = verts
+                    .get_mut(filled..filled + d)
+                    .ok_or_else(|| IoError::malformed("internal: vertex count changed"))?;
+                out.copy_from_slice(&xyz[..d]);
+                filled += d;
             }
             b"f" | b"fo" => {
-                let nv = verts.len() / dim.map_or(3, |d| d.0);
+                let nv = before.v + filled / d;
                 corners.clear();
                 for t in toks {
                     let mut parts = t.split(|&ch| ch == b'/');
@@ -303,20 +433,20 @@ pub(crate) fn read(
                             format!("bad face corner {}", quote(t)),
                         ));
                     }
-                    corners.push(resolve(v, nv, line, Kind::Vertex, &mut pending)?);
+                    corners.push(resolve(v, nv, line, Kind::Vertex, &mut part.pending)?);
                     if let Some(vt) = vt.filter(|s| !s.is_empty()) {
-                        resolve(vt, c.vt, line, Kind::Texture, &mut pending)?;
+                        resolve(vt, c.vt, line, Kind::Texture, &mut part.pending)?;
                     }
                     if let Some(vn) = vn.filter(|s| !s.is_empty()) {
-                        resolve(vn, c.vn, line, Kind::Normal, &mut pending)?;
+                        resolve(vn, c.vn, line, Kind::Normal, &mut part.pending)?;
                     }
                 }
-                info.num_input_faces += 1;
-                *info.face_arities.entry(corners.len()).or_insert(0) += 1;
+                part.faces += 1;
+                *part.arities.entry(corners.len()).or_insert(0) += 1;
                 if corners.len() < 3 {
                     c.small_faces += 1;
                 } else {
-                    polys.push(&corners);
+                    part.polys.push(&corners);
                 }
             }
             b"vt" => c.vt += 1,
@@ -339,6 +469,94 @@ pub(crate) fn read(
             }
         }
     }
+    // Counts of this chunk only (the bases were for resolving).
+    c.vt -= before.vt;
+    c.vn -= before.vn;
+    Ok(part)
+}
+
+/// Reads OBJ in two parallel passes over line-aligned chunks: the first counts each
+/// chunk's `v`/`vt`/`vn` statements and lines, so that the second can parse every
+/// chunk on its own with the exact indices, line numbers and vertex slots a
+/// sequential parse would have. The first error in file order is reported.
+pub(crate) fn read(
+    bytes: &[u8],
+    _opts: &ReadOptions,
+    info: &mut ReadInfo,
+) -> Result<Mesh, IoError> {
+    read_chunked(bytes, info, CHUNK_BYTES)
+}
+
+/// [`read`] with chunks of about `chunk` bytes (the tests vary it).
+fn read_chunked(bytes: &[u8], info: &mut ReadInfo, chunk: usize) -> Result<Mesh, IoError> {
+    use rayon::prelude::*;
+    let b = strip_bom(bytes);
+    check_no_nul(b, "OBJ")?;
+    let ends = chunk_ends(b, chunk);
+    let texts: Vec<&[u8]> = ends
+        .iter()
+        .scan(0, |start, &end| {
+            let t = &b[*start..end];
+            *start = end;
+            Some(t)
+        })
+        .collect();
+    // Pass 1, then the bases of each chunk: line, v, vt, vn before it.
+    let line_bases: Vec<usize> = texts
+        .iter()
+        .scan(0, |acc, t| {
+            let l = *acc;
+            *acc += t.iter().filter(|&&c| c == b'\n').count();
+            Some(l)
+        })
+        .collect();
+    let scans: Vec<Scan> = texts
+        .par_iter()
+        .zip(&line_bases)
+        .map(|(t, &l)| scan(t, l))
+        .collect();
+    let mut befores = Vec::with_capacity(scans.len());
+    let mut acc = Scan::default();
+    let mut first_v = None;
+    for s in &scans {
+        befores.push(acc);
+        acc.newlines += s.newlines;
+        acc.v += s.v;
+        acc.vt += s.vt;
+        acc.vn += s.vn;
+        first_v = first_v.or(s.first_v);
+    }
+    let dim = first_v.map(|(line, n)| (n.clamp(2, 3), line));
+    let d = dim.map_or(3, |d| d.0);
+    let mut verts = vec![0f64; acc.v * d];
+    let parts: Vec<Result<Part, IoError>> = {
+        let mut slices = Vec::with_capacity(scans.len());
+        let mut rest = &mut verts[..];
+        for s in &scans {
+            let (a, r) = rest.split_at_mut(s.v * d);
+            slices.push(a);
+            rest = r;
+        }
+        texts
+            .par_iter()
+            .zip(befores)
+            .zip(slices)
+            .map(|((t, before), slice)| parse_chunk(t, before, dim, slice))
+            .collect()
+    };
+    let mut polys = Polygons::new();
+    let mut pending = Vec::new();
+    let mut c = Counts::default();
+    for part in parts {
+        let p = part?;
+        polys.append(p.polys);
+        pending.extend(p.pending);
+        info.num_input_faces += p.faces;
+        for (k, n) in p.arities {
+            *info.face_arities.entry(k).or_insert(0) += n;
+        }
+        c.merge(p.counts);
+    }
 
     if let (0, Some((line, text))) = (c.recognised, &c.first_unknown) {
         return Err(IoError::parse(
@@ -346,7 +564,7 @@ pub(crate) fn read(
             format!("not an OBJ file: unrecognised statement {text}"),
         ));
     }
-    let dim = dim.map_or(3, |d| d.0);
+    let dim = d;
     let nv = verts.len() / dim;
     for p in &pending {
         let count = match p.kind {
@@ -404,38 +622,32 @@ pub(crate) fn read(
     })
 }
 
-/// Writes `x` (as `f32` when `float`) in Rust's shortest round-trip form.
-/// Writes a number as the shortest decimal that reads back to the same value (`f64`,
-/// or `f32` with `float`), in exponent form outside 1e-5 ≤ |x| < 1e16 so that extreme
-/// values stay short (plain `{}` prints 1e300 with 301 digits, which numpy-based
-/// readers reject).
+/// Writes a number as [`push_num`] formats it.
 pub(crate) fn write_num(w: &mut dyn Write, x: f64, float: bool) -> std::io::Result<()> {
-    let plain = x == 0.0 || (1e-5..1e16).contains(&x.abs());
-    match (float, plain) {
-        (true, true) => write!(w, "{}", x as f32),
-        (true, false) => write!(w, "{:e}", x as f32),
-        (false, true) => write!(w, "{x}"),
-        (false, false) => write!(w, "{x:e}"),
-    }
+    let mut b = Vec::with_capacity(24);
+    push_num(&mut b, x, float);
+    w.write_all(&b)
 }
 
 pub(crate) fn write(w: &mut dyn Write, mesh: &Mesh, opts: &WriteOptions) -> Result<(), IoError> {
     w.write_all(b"# Generated with pymesh\n")?;
-    for v in mesh.vertices.chunks_exact(mesh.dim) {
-        w.write_all(b"v")?;
-        for &x in v {
-            w.write_all(b" ")?;
-            write_num(w, x, opts.float)?;
+    let dim = mesh.dim;
+    write_rows(w, mesh.num_vertices(), |i, b| {
+        b.push(b'v');
+        for &x in &mesh.vertices[i * dim..(i + 1) * dim] {
+            b.push(b' ');
+            push_num(b, x, opts.float);
         }
-        w.write_all(b"\n")?;
-    }
-    for f in mesh.face_iter() {
-        w.write_all(b"f")?;
-        for &i in f {
-            write!(w, " {}", u64::from(i) + 1)?;
+        b.push(b'\n');
+    })?;
+    write_rows(w, mesh.num_faces(), |i, b| {
+        b.push(b'f');
+        for &v in mesh.face(i) {
+            b.push(b' ');
+            push_uint(b, u64::from(v) + 1);
         }
-        w.write_all(b"\n")?;
-    }
+        b.push(b'\n');
+    })?;
     Ok(())
 }
 
@@ -516,6 +728,53 @@ mod tests {
         }
         assert!(rd("\x00\x01garbage").is_err());
         assert!(rd("hello world\nfoo bar\n").is_err());
+    }
+
+    /// Every chunk size gives the sequential result: mesh, report and first error.
+    #[test]
+    fn chunked_parse_is_the_sequential_parse() {
+        let mut big = String::from("# header\nvt 0 0\nvn 0 0 1\n");
+        for i in 0..60 {
+            big += &format!("v {i} {} 0.5\n", i % 7);
+            if i % 9 == 0 {
+                big += "g part\nvt 1 1\n";
+            }
+            if i >= 3 {
+                big += &format!("f -1 -2/-1 {}//1 \\\n  -3\n", i - 1);
+            }
+            if i % 13 == 0 {
+                big += "usemtl m\nweird line\nf 1 2\n";
+            }
+        }
+        big += "f 1 2 61\n";
+        let texts = [
+            big.clone(),
+            big.replace("f 1 2 61", "f 1 2 99"),
+            big.replace("v 30 2 0.5", "v 30 2"),
+            big.replace("v 40 5 0.5", "v 40 x 0.5"),
+            big.replace("f -1 -2/-1 44//1", "f -1 -2/-9 44//1"),
+            big.replace("f -1 -2/-1 20//1", "f -1 -99 20//1"),
+            "v 1\nv 1 2 3\n".into(),
+            "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n".into(),
+            "nothing here\nat all\n".into(),
+            String::new(),
+        ];
+        for t in &texts {
+            let mut i0 = ReadInfo::default();
+            let want = read_chunked(t.as_bytes(), &mut i0, usize::MAX);
+            for size in [1, 5, 17, 64, 300] {
+                let mut i1 = ReadInfo::default();
+                let got = read_chunked(t.as_bytes(), &mut i1, size);
+                match (&want, &got) {
+                    (Ok(a), Ok(b)) => {
+                        assert_eq!(a, b, "size {size}");
+                        assert_eq!(i0, i1, "size {size}");
+                    }
+                    (Err(a), Err(b)) => assert_eq!(a.to_string(), b.to_string(), "size {size}"),
+                    _ => panic!("size {size}: {want:?} vs {got:?}"),
+                }
+            }
+        }
     }
 
     #[test]

@@ -17,9 +17,9 @@ use std::io::Write;
 use pymesh_core::{Domain, Mesh};
 
 use crate::error::{IoError, quote};
-use crate::obj::write_num;
 use crate::poly::{Polygons, spread_rows};
 use crate::text::{Lexer, coord, number, parse_i64, strip_bom};
+use crate::text::{push_num, push_uint, write_rows};
 use crate::{ReadInfo, ReadOptions, WriteOptions};
 
 #[derive(Debug, Default, Clone, Copy)]
@@ -324,25 +324,28 @@ pub(crate) fn write(w: &mut dyn Write, mesh: &Mesh, opts: &WriteOptions) -> Resu
         mesh.num_vertices(),
         mesh.num_faces()
     )?;
-    for v in mesh.vertices.chunks_exact(mesh.dim) {
-        for (k, &x) in v.iter().enumerate() {
+    let dim = mesh.dim;
+    write_rows(w, mesh.num_vertices(), |i, b| {
+        for (k, &x) in mesh.vertices[i * dim..(i + 1) * dim].iter().enumerate() {
             if k > 0 {
-                w.write_all(b" ")?;
+                b.push(b' ');
             }
-            write_num(w, x, opts.float)?;
+            push_num(b, x, opts.float);
         }
-        if mesh.dim == 2 {
-            w.write_all(b" 0")?;
+        if dim == 2 {
+            b.extend_from_slice(b" 0");
         }
-        w.write_all(b"\n")?;
-    }
-    for f in mesh.face_iter() {
-        write!(w, "{}", f.len())?;
-        for &i in f {
-            write!(w, " {i}")?;
+        b.push(b'\n');
+    })?;
+    write_rows(w, mesh.num_faces(), |i, b| {
+        let f = mesh.face(i);
+        push_uint(b, f.len() as u64);
+        for &v in f {
+            b.push(b' ');
+            push_uint(b, u64::from(v));
         }
-        w.write_all(b"\n")?;
-    }
+        b.push(b'\n');
+    })?;
     Ok(())
 }
 

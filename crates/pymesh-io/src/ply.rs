@@ -44,7 +44,7 @@ use pymesh_core::{Domain, Mesh};
 
 use crate::error::{IoError, one_line, quote};
 use crate::poly::{Polygons, spread_rows};
-use crate::text::{is_space, parse_f64, strip_bom};
+use crate::text::{is_space, parse_f64, push_num, push_uint, strip_bom, write_rows};
 use crate::{ReadInfo, ReadOptions, WriteOptions};
 
 // ---------------------------------------------------------------------------------
@@ -1039,87 +1039,13 @@ fn collect_attrs(
 // Writing
 // ---------------------------------------------------------------------------------
 
-/// A value slot of a record being written.
-#[derive(Debug)]
-enum Slot {
-    D(f64),
-    F(f32),
-    U8(u8),
-    LD(Vec<f64>),
-    LF(Vec<f32>),
-    LU8(Vec<u8>),
-    LI(Vec<i32>),
-    LU(Vec<u32>),
-}
-
-/// A record being written: slots by property name (few per element: linear lookup).
-#[derive(Debug)]
-struct Row {
-    names: Vec<String>,
-    slots: Vec<Slot>,
-}
-
-impl Row {
-    fn slot(&self, name: &str) -> Option<&Slot> {
-        let i = self.names.iter().position(|n| n == name)?;
-        self.slots.get(i)
-    }
-}
+/// The record type ply-rs-bw's writer is instantiated with; it writes only the
+/// header (records are ours, see [`write_element`]).
+struct Row;
 
 impl PropertyAccess for Row {
     fn new() -> Self {
-        Row {
-            names: Vec::new(),
-            slots: Vec::new(),
-        }
-    }
-    fn get_double(&self, n: &str) -> Option<f64> {
-        match self.slot(n)? {
-            Slot::D(v) => Some(*v),
-            _ => None,
-        }
-    }
-    fn get_float(&self, n: &str) -> Option<f32> {
-        match self.slot(n)? {
-            Slot::F(v) => Some(*v),
-            _ => None,
-        }
-    }
-    fn get_uchar(&self, n: &str) -> Option<u8> {
-        match self.slot(n)? {
-            Slot::U8(v) => Some(*v),
-            _ => None,
-        }
-    }
-    fn get_list_double(&self, n: &str) -> Option<&[f64]> {
-        match self.slot(n)? {
-            Slot::LD(v) => Some(v),
-            _ => None,
-        }
-    }
-    fn get_list_float(&self, n: &str) -> Option<&[f32]> {
-        match self.slot(n)? {
-            Slot::LF(v) => Some(v),
-            _ => None,
-        }
-    }
-    fn get_list_uchar(&self, n: &str) -> Option<&[u8]> {
-        match self.slot(n)? {
-            Slot::LU8(v) => Some(v),
-            _ => None,
-        }
-    }
-    fn get_list_int(&self, n: &str) -> Option<&[i32]> {
-        match self.slot(n)? {
-            Slot::LI(v) => Some(v),
-            _ => None,
-        }
-    }
-    fn get_list_uint(&self, n: &str) -> Option<&[u32]> {
-        match self.slot(n)? {
-            Slot::LU(v) => Some(v),
-            _ => None,
-        }
+        Row
     }
 }
 
@@ -1251,81 +1177,75 @@ fn element_def(name: &str, count: usize, props: &[Prop]) -> ElementDef {
     e
 }
 
-fn slot_for(ty: &PropertyType) -> Slot {
-    match ty {
-        PropertyType::Scalar(ScalarType::UChar) => Slot::U8(0),
-        PropertyType::Scalar(ScalarType::Float) => Slot::F(0.0),
-        PropertyType::Scalar(_) => Slot::D(0.0),
-        PropertyType::List(_, ScalarType::UChar) => Slot::LU8(Vec::new()),
-        PropertyType::List(_, ScalarType::Float) => Slot::LF(Vec::new()),
-        PropertyType::List(_, ScalarType::Int) => Slot::LI(Vec::new()),
-        PropertyType::List(_, ScalarType::UInt) => Slot::LU(Vec::new()),
-        PropertyType::List(_, _) => Slot::LD(Vec::new()),
+/// Appends one value of scalar type `t`: text (ASCII) or little-endian bytes.
+#[inline]
+fn put(b: &mut Vec<u8>, ascii: bool, t: &ScalarType, x: f64) {
+    match (t, ascii) {
+        (ScalarType::UChar, true) => push_uint(b, u64::from(x as u8)),
+        (ScalarType::UChar, false) => b.push(x as u8),
+        (ScalarType::Float, true) => push_num(b, x, true),
+        (ScalarType::Float, false) => b.extend_from_slice(&(x as f32).to_le_bytes()),
+        (_, true) => push_num(b, x, false),
+        (_, false) => b.extend_from_slice(&x.to_le_bytes()),
     }
 }
 
-fn fill(slot: &mut Slot, src: &Src, mesh: &Mesh, r: usize) {
-    match (slot, src) {
-        (Slot::D(v), Src::Coord(k)) => *v = mesh.vertices[r * mesh.dim + k],
-        (Slot::F(v), Src::Coord(k)) => *v = mesh.vertices[r * mesh.dim + k] as f32,
-        (Slot::LI(l), Src::Indices(d, k)) => {
-            l.clear();
-            l.extend(d[r * k..(r + 1) * k].iter().map(|&i| i as i32));
-        }
-        (Slot::LU(l), Src::Indices(d, k)) => {
-            l.clear();
-            l.extend_from_slice(&d[r * k..(r + 1) * k]);
-        }
-        (slot, Src::Attr(vals, w)) => {
-            let row = &vals[r * w..(r + 1) * w];
-            match slot {
-                Slot::D(v) => *v = row[0],
-                Slot::F(v) => *v = row[0] as f32,
-                Slot::U8(v) => *v = row[0] as u8,
-                Slot::LD(l) => {
-                    l.clear();
-                    l.extend_from_slice(row);
-                }
-                Slot::LF(l) => {
-                    l.clear();
-                    l.extend(row.iter().map(|&x| x as f32));
-                }
-                Slot::LU8(l) => {
-                    l.clear();
-                    l.extend(row.iter().map(|&x| x as u8));
-                }
-                Slot::LI(_) | Slot::LU(_) => {}
-            }
-        }
-        _ => {}
+/// Appends a list length or a vertex index of integer type `t`.
+#[inline]
+fn put_int(b: &mut Vec<u8>, ascii: bool, t: &ScalarType, v: u32) {
+    match (t, ascii) {
+        (_, true) => push_uint(b, u64::from(v)),
+        (ScalarType::UChar, false) => b.push(v as u8),
+        (ScalarType::Int, false) => b.extend_from_slice(&(v as i32).to_le_bytes()),
+        (_, false) => b.extend_from_slice(&v.to_le_bytes()),
     }
 }
 
+/// Writes the records of one element (rows formatted in parallel, in order).
 fn write_element(
-    writer: &Writer<Row>,
     w: &mut dyn Write,
-    enc: Encoding,
+    ascii: bool,
     mesh: &Mesh,
-    def: &ElementDef,
+    count: usize,
     props: &[Prop],
 ) -> Result<(), IoError> {
-    let mut row = Row {
-        names: props.iter().map(|p| p.name.clone()).collect(),
-        slots: props.iter().map(|p| slot_for(&p.ty)).collect(),
-    };
-    let mut out = w;
-    for r in 0..def.count {
-        for (slot, p) in row.slots.iter_mut().zip(props) {
-            fill(slot, &p.src, mesh, r);
-        }
-        match enc {
-            Encoding::Ascii => writer.write_ascii_element(&mut out, &row, def)?,
-            Encoding::BinaryLittleEndian => {
-                writer.write_little_endian_element(&mut out, &row, def)?
+    let dim = mesh.dim;
+    write_rows(w, count, |r, b| {
+        for (j, p) in props.iter().enumerate() {
+            if ascii && j > 0 {
+                b.push(b' ');
             }
-            Encoding::BinaryBigEndian => writer.write_big_endian_element(&mut out, &row, def)?,
-        };
-    }
+            match (&p.ty, &p.src) {
+                (PropertyType::Scalar(t), Src::Coord(k)) => {
+                    put(b, ascii, t, mesh.vertices[r * dim + k])
+                }
+                (PropertyType::Scalar(t), Src::Attr(v, w)) => put(b, ascii, t, v[r * w]),
+                (PropertyType::List(c, t), Src::Indices(d, k)) => {
+                    put_int(b, ascii, c, *k as u32);
+                    for &v in &d[r * k..(r + 1) * k] {
+                        if ascii {
+                            b.push(b' ');
+                        }
+                        put_int(b, ascii, t, v);
+                    }
+                }
+                (PropertyType::List(c, t), Src::Attr(v, w)) => {
+                    put_int(b, ascii, c, *w as u32);
+                    for &x in &v[r * w..(r + 1) * w] {
+                        if ascii {
+                            b.push(b' ');
+                        }
+                        put(b, ascii, t, x);
+                    }
+                }
+                // Not built by `write`: coordinates are scalars, indices lists.
+                _ => {}
+            }
+        }
+        if ascii {
+            b.push(b'\n');
+        }
+    })?;
     Ok(())
 }
 
@@ -1386,10 +1306,11 @@ pub(crate) fn write(w: &mut dyn Write, mesh: &Mesh, opts: &WriteOptions) -> Resu
     let writer = Writer::<Row>::new();
     let mut out = &mut *w;
     writer.write_header(&mut out, &header)?;
-    write_element(&writer, w, enc, mesh, &vdef, &vprops)?;
-    write_element(&writer, w, enc, mesh, &fdef, &fprops)?;
+    let ascii = opts.ascii;
+    write_element(w, ascii, mesh, nv, &vprops)?;
+    write_element(w, ascii, mesh, mesh.num_faces(), &fprops)?;
     if with_voxels {
-        write_element(&writer, w, enc, mesh, &cdef, &cprops)?;
+        write_element(w, ascii, mesh, mesh.num_voxels(), &cprops)?;
     }
     Ok(())
 }

@@ -48,6 +48,18 @@ impl Polygons {
         self.arity.push(face.len() as u32);
     }
 
+    /// Adds the polygons of `other` after these.
+    pub(crate) fn append(&mut self, other: Polygons) {
+        if self.arity.is_empty() {
+            *self = other;
+            return;
+        }
+        self.all3 &= other.all3;
+        self.all4 &= other.all4;
+        self.idx.extend_from_slice(&other.idx);
+        self.arity.extend_from_slice(&other.arity);
+    }
+
     /// Applies the face policy. `vertices` (stride `dim`) are needed to ear-clip.
     pub(crate) fn finish(self, vertices: &[f64], dim: usize, info: &mut ReadInfo) -> Faces {
         if self.arity.is_empty() || self.all3 {

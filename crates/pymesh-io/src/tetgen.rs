@@ -36,8 +36,10 @@ use pymesh_core::volume::boundary_faces;
 use pymesh_core::{Domain, Facet, Mesh, Plc, Region};
 
 use crate::error::{IoError, quote};
-use crate::obj::write_num;
-use crate::text::{Lexer, Tok, check_no_nul, coord, number, parse_i64, strip_bom};
+use crate::text::{
+    Lexer, Tok, check_no_nul, coord, number, parse_i64, push_int, push_num, push_uint, strip_bom,
+    write_rows,
+};
 use crate::{Part, ReadInfo, ReadOptions, Siblings, WriteOptions};
 
 /// A line-aware record reader over one file; `file` prefixes its error messages
@@ -874,11 +876,16 @@ fn real_attr<'m>(mesh: &'m Mesh, name: &str, domain: Domain) -> Option<(usize, &
 }
 
 fn write_nums(w: &mut dyn Write, vals: &[f64], float: bool) -> std::io::Result<()> {
+    let mut b = Vec::new();
+    push_nums(&mut b, vals, float);
+    w.write_all(&b)
+}
+
+fn push_nums(b: &mut Vec<u8>, vals: &[f64], float: bool) {
     for &x in vals {
-        w.write_all(b" ")?;
-        write_num(w, x, float)?;
+        b.push(b' ');
+        push_num(b, x, float);
     }
-    Ok(())
 }
 
 fn write_elements(
@@ -891,16 +898,17 @@ fn write_elements(
     let n = elems.len() / k;
     let w = attrs.map_or(0, |a| a.0);
     writeln!(out, "{n} {k} {w}")?;
-    for (i, e) in elems.chunks_exact(k).enumerate() {
-        write!(out, "{i}")?;
-        for &v in e {
-            write!(out, " {v}")?;
+    write_rows(&mut out, n, |i, b| {
+        push_uint(b, i as u64);
+        for &v in &elems[i * k..(i + 1) * k] {
+            b.push(b' ');
+            push_uint(b, u64::from(v));
         }
         if let Some((w, a)) = attrs {
-            write_nums(&mut out, &a[i * w..(i + 1) * w], opts.float)?;
+            push_nums(b, &a[i * w..(i + 1) * w], opts.float);
         }
-        out.push(b'\n');
-    }
+        b.push(b'\n');
+    })?;
     Ok(out)
 }
 
@@ -931,17 +939,19 @@ pub(crate) fn write_node(mesh: &Mesh, opts: &WriteOptions) -> Result<Vec<Part>, 
         attrs.map_or(0, |a| a.0),
         u8::from(markers.is_some())
     )?;
-    for (i, v) in mesh.vertices.chunks_exact(mesh.dim).enumerate() {
-        write!(node, "{i}")?;
-        write_nums(&mut node, v, opts.float)?;
+    let dim = mesh.dim;
+    write_rows(&mut node, mesh.num_vertices(), |i, b| {
+        push_uint(b, i as u64);
+        push_nums(b, &mesh.vertices[i * dim..(i + 1) * dim], opts.float);
         if let Some((w, a)) = attrs {
-            write_nums(&mut node, &a[i * w..(i + 1) * w], opts.float)?;
+            push_nums(b, &a[i * w..(i + 1) * w], opts.float);
         }
         if let Some(m) = &markers {
-            write!(node, " {}", m[i])?;
+            b.push(b' ');
+            push_int(b, m[i]);
         }
-        node.push(b'\n');
-    }
+        b.push(b'\n');
+    })?;
     let mut parts = vec![Part {
         extension: None,
         bytes: node,

@@ -204,6 +204,95 @@ impl<'a> Lexer<'a> {
     }
 }
 
+/// Rows per chunk of [`write_rows`].
+const ROWS: usize = 1 << 13;
+
+/// Writes `rows` text rows, `row(i, buf)` appending row `i` to `buf`: chunks of rows
+/// are formatted in parallel, a window at a time (bounded memory), and written in
+/// order, so the output is the same for any thread count.
+pub(crate) fn write_rows(
+    w: &mut dyn std::io::Write,
+    rows: usize,
+    row: impl Fn(usize, &mut Vec<u8>) + Sync,
+) -> std::io::Result<()> {
+    use rayon::prelude::*;
+    let window = ROWS * 4 * rayon::current_num_threads().max(1);
+    let mut start = 0;
+    while start < rows {
+        let end = rows.min(start + window);
+        let bufs: Vec<Vec<u8>> = (start..end)
+            .step_by(ROWS)
+            .collect::<Vec<_>>()
+            .into_par_iter()
+            .map(|a| {
+                let mut b = Vec::with_capacity(64 * ROWS);
+                for r in a..end.min(a + ROWS) {
+                    row(r, &mut b);
+                }
+                b
+            })
+            .collect();
+        for b in bufs {
+            w.write_all(&b)?;
+        }
+        start = end;
+    }
+    Ok(())
+}
+
+/// Appends `x` as the shortest decimal that reads back to the same value (`f64`, or
+/// `f32` with `float`), in exponent form outside 1e-5 ≤ |x| < 1e16 so that extreme
+/// values stay short (plain `{}` prints 1e300 with 301 digits, which numpy-based
+/// readers reject).
+#[inline]
+pub(crate) fn push_num(buf: &mut Vec<u8>, x: f64, float: bool) {
+    use std::io::Write;
+    // The range is that of the value printed (an f32 may round across 1e-5 or 1e16);
+    // NaN and infinities print as `NaN`, `inf` either way. Writing to a Vec cannot fail.
+    let _ = if float {
+        let y = x as f32;
+        let a = y.abs();
+        if a == 0.0 || (1e-5..1e16).contains(&a) {
+            write!(buf, "{y}")
+        } else {
+            write!(buf, "{y:e}")
+        }
+    } else {
+        let a = x.abs();
+        if a == 0.0 || (1e-5..1e16).contains(&a) {
+            write!(buf, "{x}")
+        } else {
+            write!(buf, "{x:e}")
+        }
+    };
+}
+
+/// Appends a decimal integer (without the formatting machinery: indices dominate
+/// the size of text meshes).
+#[inline]
+pub(crate) fn push_uint(buf: &mut Vec<u8>, mut v: u64) {
+    let mut tmp = [0u8; 20];
+    let mut i = tmp.len();
+    loop {
+        i -= 1;
+        tmp[i] = b'0' + (v % 10) as u8;
+        v /= 10;
+        if v == 0 {
+            break;
+        }
+    }
+    buf.extend_from_slice(&tmp[i..]);
+}
+
+/// Appends a signed decimal integer.
+#[inline]
+pub(crate) fn push_int(buf: &mut Vec<u8>, v: i64) {
+    if v < 0 {
+        buf.push(b'-');
+    }
+    push_uint(buf, v.unsigned_abs());
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
