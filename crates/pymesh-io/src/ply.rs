@@ -1489,6 +1489,87 @@ mod tests {
     }
 
     #[test]
+    fn ascii_fast_path_agrees_with_the_record_loop() {
+        let head = |v: &str, f: &str, nv: usize, nf: usize| {
+            let mut h = format!("ply\nformat ascii 1.0\nelement vertex {nv}\n{v}");
+            if !f.is_empty() {
+                h += &format!("element face {nf}\n{f}");
+            }
+            h + "end_header\n"
+        };
+        let tri = "property list uchar int vertex_indices\n";
+        let xyz = "property float x\nproperty float y\nproperty float z\n";
+        let dxyz = "property double x\nproperty double y\nproperty double z\n";
+        let mut verts = String::new();
+        for i in 0..40 {
+            verts += &format!(
+                "{} {} {}\n",
+                i as f64 * 0.1,
+                1.0 / (i as f64 + 3.0),
+                -(i as f64)
+            );
+        }
+        let mut faces = String::new();
+        for i in 0..30 {
+            faces += &format!("3 {} {} {}\n", i, i + 1, (i + 7) % 40);
+        }
+        let good = [
+            head(xyz, tri, 40, 30) + &verts + &faces,
+            head(dxyz, tri, 40, 30) + &verts + &faces,
+            head(dxyz, tri, 40, 30)
+                + &verts.replace(' ', "\t")
+                + "\n\n"
+                + &faces.replace('\n', "\r\n"),
+            head(dxyz, "", 40, 0) + &verts,
+            head(
+                "property uchar red\nproperty double x\nproperty double y\nproperty short q\n",
+                "property float w\nproperty list uchar uint vertex_index\nproperty int label\n",
+                3,
+                2,
+            ) + "255 0 0 -3\n7 1 0 5\n9 0 1 -32768\n0.5 4 0 1 2 0 -1\n1e3 4 2 1 0 1 7\n",
+        ];
+        let bad = [
+            ("1 2 29", "1 2 40"),
+            ("1 2 29", "1 2 -1"),
+            ("3 1 2 8", "4 1 2 8 9"),
+            ("3 1 2 8", "3 1 2"),
+            ("3 1 2 8", "3 1 2 8 9"),
+            ("0.1 0.25", "0.1 nan"),
+            ("0.1 0.25", "0.1 1e400"),
+            ("0.1 0.25", "0.1 x"),
+            ("3 4 5 11", "3 4 5 11\n3 4 5 11"),
+            ("3 1 2 8", "3 1 2 8.5"),
+            ("3 1 2 8", "256 1 2 8"),
+        ];
+        let mut hits = 0;
+        for size in [1, 13, 100] {
+            crate::ply_fast::CHUNK_OVERRIDE.with(|c| c.set(Some(size)));
+            for g in &good {
+                let before = crate::ply_fast::HITS.with(|h| h.get());
+                assert!(same_both_ways(g.as_bytes()), "{g}");
+                assert_eq!(crate::ply_fast::HITS.with(|h| h.get()), before + 1);
+                for (from, to) in bad {
+                    same_both_ways(g.replacen(from, to, 1).as_bytes());
+                }
+            }
+        }
+        crate::ply_fast::CHUNK_OVERRIDE.with(|c| c.set(None));
+        for g in &good {
+            let before = crate::ply_fast::HITS.with(|h| h.get());
+            assert!(same_both_ways(g.as_bytes()), "{g}");
+            hits += crate::ply_fast::HITS.with(|h| h.get()) - before;
+            for n in (g.find("end_header").unwrap()..g.len()).step_by(7) {
+                same_both_ways(&g.as_bytes()[..n]);
+            }
+            for (from, to) in bad {
+                let b = g.replacen(from, to, 1);
+                same_both_ways(b.as_bytes());
+            }
+        }
+        assert_eq!(hits, good.len());
+    }
+
+    #[test]
     fn binary_fast_path_agrees_on_the_corpus() {
         let dir = std::path::Path::new(concat!(
             env!("CARGO_MANIFEST_DIR"),

@@ -142,7 +142,7 @@ pub(crate) fn read(
     let big = match header.encoding {
         Encoding::BinaryLittleEndian => false,
         Encoding::BinaryBigEndian => true,
-        Encoding::Ascii => return None,
+        Encoding::Ascii => return read_ascii(&b[body_start..], header, info),
     };
     let elements: Vec<_> = header.elements.values().collect();
     let (ve, fe) = match elements.as_slice() {
@@ -314,10 +314,311 @@ pub(crate) fn read(
     Some(mesh)
 }
 
+/// The ASCII form of the common shape: one record per non-blank line, vertex
+/// scalars then faces whose index list has one length (3 or 4). Line-aligned chunks
+/// are parsed in parallel into the final arrays; any anomaly (a bad token, a wrong
+/// count, extra lines) sends the file to the general loop, which names the line.
+fn read_ascii(body: &[u8], header: &Header, info: &mut ReadInfo) -> Option<Mesh> {
+    let elements: Vec<_> = header.elements.values().collect();
+    let (ve, fe) = match elements.as_slice() {
+        [v] if v.name == "vertex" => (*v, None),
+        [v, f] if v.name == "vertex" && f.name == "face" => (*v, Some(*f)),
+        _ => return None,
+    };
+    let vtypes: Vec<(String, Ty)> = ve
+        .properties
+        .values()
+        .map(|p| match &p.data_type {
+            PropertyType::Scalar(t) => Some((p.name.clone(), Ty::of(t))),
+            PropertyType::List(..) => None,
+        })
+        .collect::<Option<_>>()?;
+    let at = |n: &str| vtypes.iter().position(|(name, _)| name == n);
+    let coords: Vec<usize> = [at("x")?, at("y")?].into_iter().chain(at("z")).collect();
+    let dim = coords.len();
+    // Face properties: scalars, and the index list at `list`.
+    let mut ftypes: Vec<(String, Ty)> = Vec::new();
+    let mut list: Option<(usize, Ty, Ty)> = None;
+    if let Some(fe) = fe {
+        for p in fe.properties.values() {
+            match &p.data_type {
+                PropertyType::Scalar(t) => ftypes.push((p.name.clone(), Ty::of(t))),
+                PropertyType::List(c, t) => {
+                    if list.is_some()
+                        || !matches!(p.name.as_str(), "vertex_indices" | "vertex_index")
+                    {
+                        return None;
+                    }
+                    let (c, t) = (Ty::of(c), Ty::of(t));
+                    if !c.is_int() || !t.is_int() {
+                        return None;
+                    }
+                    list = Some((ftypes.len(), c, t));
+                }
+            }
+        }
+        list?;
+    }
+    let (nv, nf) = (ve.count, fe.map_or(0, |f| f.count));
+    if fe.is_some() && nf == 0 {
+        return None;
+    }
+
+    // Line-aligned chunks and their record (non-blank line) counts.
+    #[cfg(not(test))]
+    let size = ASCII_CHUNK;
+    #[cfg(test)]
+    let size = CHUNK_OVERRIDE.with(|c| c.get()).unwrap_or(ASCII_CHUNK);
+    let mut ends = Vec::new();
+    let mut start = 0;
+    while body.len() - start > size {
+        match body[start + size..].iter().position(|&c| c == b'\n') {
+            Some(p) => {
+                start += size + p + 1;
+                ends.push(start);
+            }
+            None => break,
+        }
+    }
+    ends.push(body.len());
+    let mut texts = Vec::with_capacity(ends.len());
+    let mut from = 0;
+    for &e in &ends {
+        texts.push(&body[from..e]);
+        from = e;
+    }
+    let records: Vec<usize> = texts
+        .par_iter()
+        .map(|t| {
+            t.split(|&c| c == b'\n')
+                .filter(|l| !l.trim_ascii().is_empty())
+                .count()
+        })
+        .collect();
+    if records.iter().sum::<usize>() != nv + nf {
+        return None;
+    }
+    // The list length, from the first face record.
+    let k = match list {
+        None => 0,
+        Some((pos, count_ty, _)) => {
+            let mut seen = 0;
+            let chunk = records.iter().position(|&r| {
+                seen += r;
+                seen > nv
+            })?;
+            let skip = nv - (seen - records[chunk]);
+            let line = texts[chunk]
+                .split(|&c| c == b'\n')
+                .filter(|l| !l.trim_ascii().is_empty())
+                .nth(skip)?;
+            let tok = tokens(line).nth(pos)?;
+            let k = int_token(tok, count_ty)?;
+            if k != 3 && k != 4 {
+                return None;
+            }
+            k as usize
+        }
+    };
+    let nscalar_v = vtypes.len();
+    let nattr_f = ftypes.len();
+    // Per chunk: its first record, and so its share of vertices and faces.
+    let mut firsts = Vec::with_capacity(records.len());
+    let mut acc = 0;
+    for &r in &records {
+        firsts.push(acc);
+        acc += r;
+    }
+    let share = |first: usize, n: usize| -> (usize, usize) {
+        let v = nv.saturating_sub(first).min(n);
+        (v, n - v)
+    };
+    let mut vertices = vec![0f64; nv * dim];
+    let mut faces = vec![0u32; nf * k];
+    let mut vattr = vec![0f64; nv * (nscalar_v - dim)];
+    let mut fattr = vec![0f64; nf * nattr_f];
+    let (mut vs, mut fs, mut vas, mut fas) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    {
+        let (mut v, mut f, mut va, mut fa) = (
+            &mut vertices[..],
+            &mut faces[..],
+            &mut vattr[..],
+            &mut fattr[..],
+        );
+        for (&first, &n) in firsts.iter().zip(&records) {
+            let (a, b) = share(first, n);
+            let (x, r) = v.split_at_mut(a * dim);
+            vs.push(x);
+            v = r;
+            let (x, r) = va.split_at_mut(a * (nscalar_v - dim));
+            vas.push(x);
+            va = r;
+            let (x, r) = f.split_at_mut(b * k);
+            fs.push(x);
+            f = r;
+            let (x, r) = fa.split_at_mut(b * nattr_f);
+            fas.push(x);
+            fa = r;
+        }
+    }
+    let ok = texts
+        .par_iter()
+        .zip(vs.into_par_iter().zip(vas))
+        .zip(fs.into_par_iter().zip(fas))
+        .all(|((text, (v, va)), (f, fa))| {
+            let mut lines = text
+                .split(|&c| c == b'\n')
+                .filter(|l| !l.trim_ascii().is_empty());
+            let wv = nscalar_v - dim;
+            for i in 0..v.len() / dim {
+                let v = &mut v[i * dim..(i + 1) * dim];
+                let va = &mut va[i * wv..(i + 1) * wv];
+                let Some(line) = lines.next() else {
+                    return false;
+                };
+                let mut toks = tokens(line);
+                let mut extra = 0;
+                for (j, (_, ty)) in vtypes.iter().enumerate() {
+                    let Some(x) = toks.next().and_then(|t| num_token(t, *ty)) else {
+                        return false;
+                    };
+                    if let Some(c) = coords.iter().position(|&c| c == j) {
+                        if !x.is_finite() {
+                            return false;
+                        }
+                        v[c] = x;
+                    } else {
+                        va[extra] = x;
+                        extra += 1;
+                    }
+                }
+                if toks.next().is_some() {
+                    return false;
+                }
+            }
+            let Some((pos, count_ty, index_ty)) = list else {
+                return lines.next().is_none();
+            };
+            for i in 0..f.len() / k {
+                let f = &mut f[i * k..(i + 1) * k];
+                let fa = &mut fa[i * nattr_f..(i + 1) * nattr_f];
+                let Some(line) = lines.next() else {
+                    return false;
+                };
+                let mut toks = tokens(line);
+                for (j, (_, ty)) in ftypes.iter().enumerate() {
+                    if j == pos && !face_list(&mut toks, count_ty, index_ty, k, nv, f) {
+                        return false;
+                    }
+                    let Some(x) = toks.next().and_then(|t| num_token(t, *ty)) else {
+                        return false;
+                    };
+                    fa[j] = x;
+                }
+                if pos == ftypes.len() && !face_list(&mut toks, count_ty, index_ty, k, nv, f) {
+                    return false;
+                }
+                if toks.next().is_some() {
+                    return false;
+                }
+            }
+            lines.next().is_none()
+        });
+    if !ok {
+        return None;
+    }
+    let mut mesh = Mesh {
+        vertices,
+        faces,
+        vertex_per_face: if k == 0 { 3 } else { k },
+        ..Mesh::empty(dim)
+    };
+    let vnames: Vec<&String> = vtypes
+        .iter()
+        .enumerate()
+        .filter(|(j, _)| !coords.contains(j))
+        .map(|(_, (n, _))| n)
+        .collect();
+    let w = vnames.len();
+    for (j, name) in vnames.iter().enumerate() {
+        let col = vattr.iter().skip(j).step_by(w).copied().collect();
+        mesh.set_attribute(&format!("vertex_{name}"), Domain::Vertex, 1, col)
+            .ok()?;
+    }
+    for (j, (name, _)) in ftypes.iter().enumerate() {
+        let col = fattr.iter().skip(j).step_by(nattr_f).copied().collect();
+        mesh.set_attribute(&format!("face_{name}"), Domain::Face, 1, col)
+            .ok()?;
+    }
+    #[cfg(test)]
+    HITS.with(|h| h.set(h.get() + 1));
+    if list.is_some() {
+        info.num_input_faces += nf;
+        info.face_arities.insert(k, nf);
+    }
+    Some(mesh)
+}
+
+/// Bytes per chunk of the ASCII fast path.
+const ASCII_CHUNK: usize = 1 << 20;
+
+/// The whitespace-separated tokens of a record line.
+fn tokens(line: &[u8]) -> impl Iterator<Item = &[u8]> {
+    line.split(|&c| crate::text::is_space(c))
+        .filter(|t| !t.is_empty())
+}
+
+/// An integer token of type `ty`, in its range.
+fn int_token(t: &[u8], ty: Ty) -> Option<i64> {
+    let v = crate::text::parse_i64(t)?;
+    let (lo, hi) = match ty {
+        Ty::I8 => (i64::from(i8::MIN), i64::from(i8::MAX)),
+        Ty::U8 => (0, i64::from(u8::MAX)),
+        Ty::I16 => (i64::from(i16::MIN), i64::from(i16::MAX)),
+        Ty::U16 => (0, i64::from(u16::MAX)),
+        Ty::I32 => (i64::from(i32::MIN), i64::from(i32::MAX)),
+        Ty::U32 => (0, i64::from(u32::MAX)),
+        Ty::F32 | Ty::F64 => return None,
+    };
+    (lo..=hi).contains(&v).then_some(v)
+}
+
+/// A value token of type `ty` as `f64`: floats parsed at their own precision.
+fn num_token(t: &[u8], ty: Ty) -> Option<f64> {
+    match ty {
+        Ty::F32 => crate::text::parse_f32(t).map(f64::from),
+        Ty::F64 => crate::text::parse_f64(t),
+        _ => int_token(t, ty).map(|v| v as f64),
+    }
+}
+
+/// The count and `k` indices of a face's list, into `out`.
+fn face_list<'a>(
+    toks: &mut impl Iterator<Item = &'a [u8]>,
+    count_ty: Ty,
+    index_ty: Ty,
+    k: usize,
+    nv: usize,
+    out: &mut [u32],
+) -> bool {
+    if toks.next().and_then(|t| int_token(t, count_ty)) != Some(k as i64) {
+        return false;
+    }
+    for o in out.iter_mut() {
+        match toks.next().and_then(|t| int_token(t, index_ty)) {
+            Some(v) if v >= 0 && (v as u64) < nv as u64 => *o = v as u32,
+            _ => return false,
+        }
+    }
+    true
+}
+
 #[cfg(test)]
 thread_local! {
     /// Reads that took the fast path on this thread (the tests check it ran).
     pub(crate) static HITS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+    /// A chunk size for the ASCII path other than [`ASCII_CHUNK`].
+    pub(crate) static CHUNK_OVERRIDE: std::cell::Cell<Option<usize>> = const { std::cell::Cell::new(None) };
 }
 
 /// One scalar property of every record, as `f64`.
