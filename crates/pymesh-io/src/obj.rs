@@ -22,7 +22,7 @@ use pymesh_core::Mesh;
 use crate::error::{IoError, quote};
 use crate::poly::Polygons;
 use crate::text::{
-    check_no_nul, coord, is_space, parse_i64, push_num, push_uint, strip_bom, write_rows,
+    check_no_nul, coord, is_space, parse_i64, push_num, push_uint, strip_bom, tokens, write_rows,
 };
 use crate::{ReadInfo, ReadOptions, WriteOptions};
 
@@ -108,7 +108,7 @@ impl<'a> Lines<'a> {
             return None;
         }
         let rest = &self.b[self.pos..];
-        let end = rest.iter().position(|&c| c == b'\n').unwrap_or(rest.len());
+        let end = memchr::memchr(b'\n', rest).unwrap_or(rest.len());
         self.pos += end + 1;
         self.line += 1;
         Some(trim(&rest[..end]))
@@ -136,6 +136,9 @@ impl<'a> Lines<'a> {
 
 /// Cuts a `#` comment that starts a token.
 fn strip_comment(s: &[u8]) -> &[u8] {
+    if memchr::memchr(b'#', s).is_none() {
+        return s;
+    }
     let mut prev_space = true;
     for (i, &c) in s.iter().enumerate() {
         if c == b'#' && prev_space {
@@ -270,7 +273,7 @@ fn chunk_ends(b: &[u8], size: usize) -> Vec<usize> {
     while b.len() - at > size {
         let mut nl = at + size;
         let end = loop {
-            match b[nl..].iter().position(|&c| c == b'\n') {
+            match memchr::memchr(b'\n', &b[nl..]) {
                 None => break b.len(),
                 Some(p) => {
                     let e = nl + p;
@@ -310,13 +313,12 @@ struct Scan {
 
 fn keyword(text: &[u8]) -> (&[u8], &[u8]) {
     let text = strip_comment(text);
-    let mut toks = text.split(|&ch| is_space(ch)).filter(|t| !t.is_empty());
-    (toks.next().unwrap_or(b""), text)
+    (tokens(text).next().unwrap_or(b""), text)
 }
 
 fn scan(text: &[u8], line0: usize) -> Scan {
     let mut s = Scan {
-        newlines: text.iter().filter(|&&c| c == b'\n').count(),
+        newlines: memchr::memchr_iter(b'\n', text).count(),
         ..Scan::default()
     };
     let mut lines = Lines {
@@ -329,11 +331,7 @@ fn scan(text: &[u8], line0: usize) -> Scan {
         match kw {
             b"v" => {
                 if s.first_v.is_none() {
-                    let n = body
-                        .split(|&ch| is_space(ch))
-                        .filter(|t| !t.is_empty())
-                        .count()
-                        - 1;
+                    let n = tokens(body).count() - 1;
                     s.first_v = Some((line, n));
                 }
                 s.v += 1;
@@ -382,7 +380,7 @@ fn parse_chunk(
     let mut corners: Vec<u32> = Vec::new();
     while let Some((line, text)) = lines.next_line() {
         let text = strip_comment(&text);
-        let mut toks = text.split(|&ch| is_space(ch)).filter(|t| !t.is_empty());
+        let mut toks = tokens(text);
         let Some(kw) = toks.next() else { continue };
         c.recognised += 1;
         match kw {
@@ -506,7 +504,7 @@ fn read_chunked(bytes: &[u8], info: &mut ReadInfo, chunk: usize) -> Result<Mesh,
         .iter()
         .scan(0, |acc, t| {
             let l = *acc;
-            *acc += t.iter().filter(|&&c| c == b'\n').count();
+            *acc += memchr::memchr_iter(b'\n', t).count();
             Some(l)
         })
         .collect();

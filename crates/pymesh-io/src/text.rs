@@ -12,6 +12,33 @@ pub(crate) fn is_space(c: u8) -> bool {
     matches!(c, b' ' | b'\t' | b'\r' | b'\n' | b'\x0b' | b'\x0c')
 }
 
+/// The whitespace-separated tokens of `s` (spaces as [`is_space`]).
+#[inline]
+pub(crate) fn tokens(s: &[u8]) -> Tokens<'_> {
+    Tokens { s }
+}
+
+/// Iterator of [`tokens`].
+pub(crate) struct Tokens<'a> {
+    s: &'a [u8],
+}
+
+impl<'a> Iterator for Tokens<'a> {
+    type Item = &'a [u8];
+
+    #[inline]
+    fn next(&mut self) -> Option<&'a [u8]> {
+        let s = self.s;
+        let start = s.iter().position(|&c| !is_space(c))?;
+        let len = s[start..]
+            .iter()
+            .position(|&c| is_space(c))
+            .unwrap_or(s.len() - start);
+        self.s = &s[start + len..];
+        Some(&s[start..start + len])
+    }
+}
+
 /// Parses a token as the nearest `f64` (Rust's parser is correctly rounded).
 /// Accepts `nan`/`inf` spellings; callers check finiteness where it matters.
 #[inline]
