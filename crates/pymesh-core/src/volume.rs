@@ -23,9 +23,24 @@ pub(crate) fn voxel_face_keys(voxel: &[u32]) -> impl Iterator<Item = FaceKey> + 
                 *slot = voxel[l];
             }
         }
-        key.sort_unstable();
+        sort4(&mut key);
         key
     })
+}
+
+/// Sorts four indices with a five-comparator network (tet keys end with `u32::MAX`).
+#[inline]
+fn sort4(k: &mut [u32; 4]) {
+    let mut cs = |i: usize, j: usize| {
+        if k[i] > k[j] {
+            k.swap(i, j);
+        }
+    };
+    cs(0, 1);
+    cs(2, 3);
+    cs(0, 2);
+    cs(1, 3);
+    cs(1, 2);
 }
 
 /// The boundary surface of the voxels: faces used by exactly one voxel, oriented
@@ -38,35 +53,32 @@ pub(crate) fn voxel_face_keys(voxel: &[u32]) -> impl Iterator<Item = FaceKey> + 
 /// small bucket is matched on its own, in parallel; the result is sorted by voxel and
 /// local face, so it is the same for any thread count.
 pub fn boundary_faces(voxels: &[u32], vertex_per_voxel: usize) -> Vec<u32> {
-    // A tet face's key beyond its smallest vertex is 2 indices, a hex face's 3: entries
-    // of 12 or 16 bytes (the pass holds one entry per voxel face, its memory peak).
-    let once = if vertex_per_voxel == 4 {
-        faces_used_once::<2>(voxels, vertex_per_voxel)
+    // A tet face's key beyond its smallest vertex is 2 indices (8 bytes), a hex
+    // face's 3 (12 bytes): one entry per voxel face is the pass's memory peak.
+    if vertex_per_voxel == 4 {
+        boundary::<2>(voxels, vertex_per_voxel)
     } else {
-        faces_used_once::<3>(voxels, vertex_per_voxel)
-    };
-    let k = vertex_per_voxel;
-    let per = if k == 4 { 4 } else { 6 };
-    let mut faces = Vec::with_capacity(once.len() * if k == 4 { 3 } else { 4 });
-    for code in once {
-        let (ci, local) = (code as usize / per, code as usize % per);
-        let v = &voxels[ci * k..(ci + 1) * k];
-        if k == 4 {
-            faces.extend(TET_FACES[local].iter().map(|&l| v[l]));
-        } else {
-            faces.extend(HEX_FACES[local].iter().map(|&l| v[l]));
-        }
+        boundary::<3>(voxels, vertex_per_voxel)
     }
-    faces
 }
 
-/// Codes (`voxel · faces_per_voxel + local face`) of the faces used once, sorted.
-/// `N` is the key length after the smallest vertex.
-fn faces_used_once<const N: usize>(voxels: &[u32], k: usize) -> Vec<u32> {
+/// Voxels per chunk of the parallel passes.
+const VOXELS_PER_CHUNK: usize = 1 << 14;
+
+/// [`boundary_faces`] with keys of `N` indices after the smallest vertex.
+///
+/// The keys (without their smallest vertex, which is the bucket) are placed by a
+/// counting sort and each bucket is sorted in place, in parallel. A second pass over
+/// the voxels then keeps each face whose key occurs once in its bucket (a binary
+/// search), so the faces come out in voxel order with no sort of the result.
+fn boundary<const N: usize>(voxels: &[u32], k: usize) -> Vec<u32> {
     use rayon::prelude::*;
-    let per = if k == 4 { 4 } else { 6 };
     let num_vertices = voxels.iter().max().map_or(0, |&m| m as usize + 1);
-    // Counting sort of (rest of key, code) by the key's smallest vertex.
+    let rest = |key: &FaceKey| -> [u32; N] {
+        let mut r = [0u32; N];
+        r.copy_from_slice(&key[1..=N]);
+        r
+    };
     let mut offsets = vec![0usize; num_vertices + 1];
     for v in voxels.chunks_exact(k) {
         for key in voxel_face_keys(v) {
@@ -76,43 +88,95 @@ fn faces_used_once<const N: usize>(voxels: &[u32], k: usize) -> Vec<u32> {
     for i in 0..num_vertices {
         offsets[i + 1] += offsets[i];
     }
-    let mut fill = offsets.clone();
-    let mut entries: Vec<([u32; N], u32)> = vec![([0; N], 0); offsets[num_vertices]];
-    for (ci, v) in voxels.chunks_exact(k).enumerate() {
-        for (local, key) in voxel_face_keys(v).enumerate() {
-            let slot = &mut fill[key[0] as usize];
-            let mut rest = [0u32; N];
-            rest.copy_from_slice(&key[1..=N]);
-            entries[*slot] = (rest, (ci * per + local) as u32);
-            *slot += 1;
+    let mut entries: Vec<[u32; N]> = vec![[0; N]; offsets[num_vertices]];
+    {
+        let mut fill = offsets.clone();
+        for v in voxels.chunks_exact(k) {
+            for key in voxel_face_keys(v) {
+                let slot = &mut fill[key[0] as usize];
+                entries[*slot] = rest(&key);
+                *slot += 1;
+            }
         }
     }
-    drop(fill);
-    // Match within buckets: a key seen once is a boundary face.
-    let chunk = (num_vertices / (4 * rayon::current_num_threads().max(1))).max(1024);
-    let mut once: Vec<u32> = offsets
-        .par_windows(2)
-        .with_min_len(chunk)
-        .flat_map_iter(|w| {
-            let mut bucket = entries[w[0]..w[1]].to_vec();
-            bucket.sort_unstable();
+    // Sort every bucket in place: tasks of consecutive buckets (disjoint slices).
+    {
+        let tasks = 8 * rayon::current_num_threads().max(1);
+        let per = num_vertices.div_ceil(tasks).max(1);
+        let mut parts = Vec::with_capacity(tasks);
+        let mut rest_slice = &mut entries[..];
+        let mut v0 = 0;
+        while v0 < num_vertices {
+            let v1 = (v0 + per).min(num_vertices);
+            let (a, b) = rest_slice.split_at_mut(offsets[v1] - offsets[v0]);
+            parts.push((v0, v1, a));
+            rest_slice = b;
+            v0 = v1;
+        }
+        parts.into_par_iter().for_each(|(v0, v1, part)| {
+            let base = offsets[v0];
+            for v in v0..v1 {
+                part[offsets[v] - base..offsets[v + 1] - base].sort_unstable();
+            }
+        });
+    }
+    // Keys used once, in (smallest vertex, rest) order: per task of buckets.
+    let per = num_vertices
+        .div_ceil(8 * rayon::current_num_threads().max(1))
+        .max(1);
+    let once: Vec<(u32, [u32; N])> = (0..num_vertices.div_ceil(per))
+        .into_par_iter()
+        .flat_map_iter(|t| {
             let mut out = Vec::new();
-            let mut i = 0;
-            while i < bucket.len() {
-                let mut j = i + 1;
-                while j < bucket.len() && bucket[j].0 == bucket[i].0 {
-                    j += 1;
+            for v in t * per..((t + 1) * per).min(num_vertices) {
+                let bucket = &entries[offsets[v]..offsets[v + 1]];
+                let mut i = 0;
+                while i < bucket.len() {
+                    let mut j = i + 1;
+                    while j < bucket.len() && bucket[j] == bucket[i] {
+                        j += 1;
+                    }
+                    if j - i == 1 {
+                        out.push((v as u32, bucket[i]));
+                    }
+                    i = j;
                 }
-                if j - i == 1 {
-                    out.push(bucket[i].1);
-                }
-                i = j;
             }
             out.into_iter()
         })
         .collect();
-    once.par_sort_unstable();
-    once
+    drop(entries);
+    // The voxels' faces in order, kept when their key is in `once`: a face can only
+    // be there when all its vertices are on the boundary (a bit test skips the rest).
+    let mut on_boundary = vec![0u64; num_vertices.div_ceil(64)];
+    for (v, r) in &once {
+        for &x in std::iter::once(v).chain(r.iter()) {
+            on_boundary[x as usize / 64] |= 1 << (x % 64);
+        }
+    }
+    let boundary_vertex =
+        |x: u32| x == u32::MAX || on_boundary[x as usize / 64] >> (x % 64) & 1 == 1;
+    voxels
+        .par_chunks(VOXELS_PER_CHUNK * k)
+        .flat_map_iter(|chunk| {
+            let mut out = Vec::new();
+            for v in chunk.chunks_exact(k) {
+                for (local, key) in voxel_face_keys(v).enumerate() {
+                    if !key.iter().all(|&x| boundary_vertex(x)) {
+                        continue;
+                    }
+                    if once.binary_search(&(key[0], rest(&key))).is_ok() {
+                        if k == 4 {
+                            out.extend(TET_FACES[local].iter().map(|&l| v[l]));
+                        } else {
+                            out.extend(HEX_FACES[local].iter().map(|&l| v[l]));
+                        }
+                    }
+                }
+            }
+            out.into_iter()
+        })
+        .collect()
 }
 
 /// Replaces `mesh.faces` by the boundary of its voxels (no-op without voxels).
@@ -161,5 +225,56 @@ mod tests {
         assert!(c.closed && c.oriented);
         let vol = crate::geometry::enclosed_volume(&m);
         assert!((vol - 2.0 / 6.0).abs() < 1e-15, "{vol}");
+    }
+
+    /// The definition: faces whose vertex set occurs once, in voxel then local order.
+    fn naive(voxels: &[u32], k: usize) -> Vec<u32> {
+        let mut count = std::collections::HashMap::new();
+        for v in voxels.chunks_exact(k) {
+            for key in voxel_face_keys(v) {
+                *count.entry(key).or_insert(0) += 1;
+            }
+        }
+        let mut out = Vec::new();
+        for v in voxels.chunks_exact(k) {
+            for (local, key) in voxel_face_keys(v).enumerate() {
+                if count[&key] == 1 {
+                    if k == 4 {
+                        out.extend(TET_FACES[local].iter().map(|&l| v[l]));
+                    } else {
+                        out.extend(HEX_FACES[local].iter().map(|&l| v[l]));
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn boundary_matches_the_definition() {
+        // Random tets and hexes over few vertices: shared, repeated (non-manifold) and
+        // degenerate faces, under 1, 2 and 3 threads.
+        let mut state = 99u64;
+        let mut next = |n: u64| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 33) % n) as u32
+        };
+        for (k, nv, count) in [(4, 6, 40), (4, 30, 3000), (8, 10, 60), (4, 400, 40000)] {
+            let voxels: Vec<u32> = (0..k * count).map(|_| next(nv)).collect();
+            let want = naive(&voxels, k);
+            for threads in [1, 2, 3] {
+                let pool = rayon::ThreadPoolBuilder::new()
+                    .num_threads(threads)
+                    .build()
+                    .unwrap();
+                assert_eq!(
+                    pool.install(|| boundary_faces(&voxels, k)),
+                    want,
+                    "k {k} nv {nv}"
+                );
+            }
+        }
     }
 }
