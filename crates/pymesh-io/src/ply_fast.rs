@@ -408,10 +408,7 @@ fn read_ascii(body: &[u8], header: &Header, info: &mut ReadInfo) -> Option<Mesh>
                 seen > nv
             })?;
             let skip = nv - (seen - records[chunk]);
-            let line = texts[chunk]
-                .split(|&c| c == b'\n')
-                .filter(|l| !l.trim_ascii().is_empty())
-                .nth(skip)?;
+            let line = records_in(texts[chunk]).nth(skip)?;
             let tok = tokens(line).nth(pos)?;
             let k = int_token(tok, count_ty)?;
             if k != 3 && k != 4 {
@@ -563,9 +560,27 @@ fn read_ascii(body: &[u8], header: &Header, info: &mut ReadInfo) -> Option<Mesh>
 const ASCII_CHUNK: usize = 1 << 20;
 
 /// The whitespace-separated tokens of a record line.
-fn tokens(line: &[u8]) -> impl Iterator<Item = &[u8]> {
-    line.split(|&c| crate::text::is_space(c))
-        .filter(|t| !t.is_empty())
+fn tokens(line: &[u8]) -> crate::text::Tokens<'_> {
+    crate::text::tokens(line)
+}
+
+/// The non-blank lines of `text` (blank as the record loop's `trim_ascii`).
+fn records_in(text: &[u8]) -> impl Iterator<Item = &[u8]> {
+    let mut start = 0;
+    memchr::memchr_iter(b'\n', text)
+        .chain(std::iter::once(text.len()))
+        .filter_map(move |end| {
+            if start > text.len() {
+                return None;
+            }
+            let line = &text[start..end];
+            start = end + 1;
+            let blank = match line.first() {
+                Some(c) if !c.is_ascii_whitespace() => false,
+                _ => line.trim_ascii().is_empty(),
+            };
+            (!blank).then_some(line)
+        })
 }
 
 /// An integer token of type `ty`, in its range.
