@@ -40,7 +40,7 @@ REPO = os.path.dirname(HERE)
 OUT = os.path.join(HERE, "out")
 INPUTS = os.path.join(OUT, "inputs")
 WORK = os.path.join(OUT, "work")
-PEER_MODULES = ("trimesh", "meshio", "pymeshlab")
+PEER_MODULES = ("trimesh", "meshio", "pymeshlab", "libigl")
 INPUT_VERSION = "1"  # bump when the generated inputs change, to invalidate the cache
 
 
@@ -76,8 +76,9 @@ def register(w: Workload) -> Workload:
 
 
 def peer_module(peer):
-    """The Python module behind a peer column ('trimesh-weld' is trimesh)."""
-    return peer.split("-")[0]
+    """The Python module behind a peer column ('trimesh-weld' is trimesh, 'libigl' is igl)."""
+    base = peer.split("-")[0]
+    return {"libigl": "igl"}.get(base, base)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -857,6 +858,81 @@ def add_volume_format(fmt, write):
 for _write in (False, True):
     for _fmt in VOLUME_FORMATS:
         add_volume_format(_fmt, _write)
+
+
+# --- attributes (issue 4): curvatures and every vertex/face attribute of the 1M-face torus ------
+CURVATURES = ["vertex_gaussian_curvature", "vertex_mean_curvature"]
+
+
+def _prep_attr(name):
+    def prep():
+        path = torus_file("ply-binary")
+        nu, nv = TORUS_GRID
+        with quiet():
+            m = _meshio().read(path)
+        import numpy as np
+        V = np.ascontiguousarray(m.points, dtype=float)
+        F = np.ascontiguousarray(m.cells_dict["triangle"], dtype=np.int64)
+        return {"size": size_text(2 * nu * nv, os.path.getsize(path), nu * nv), "path": path,
+                "out": workdir("attr_%s.ply" % name), "V": V, "F": F}
+    return prep
+
+
+def _igl_curvatures(p):
+    import igl
+    import numpy as np
+    V, F = p["V"], p["F"]
+    M = igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_VORONOI)
+    A = M.diagonal()
+    K = igl.gaussian_curvature(V, F) / A
+    HN = -(igl.cotmatrix(V, F) @ V) / A[:, None]
+    H = 0.5 * np.linalg.norm(HN, axis=1)
+    return K, H
+
+
+def _igl_all(p):
+    import igl
+    import numpy as np
+    V, F = p["V"], p["F"]
+    K, H = _igl_curvatures(p)
+    return (K, H, igl.doublearea(V, F), igl.per_face_normals(V, F, np.zeros(3)),
+            igl.per_vertex_normals(V, F, igl.PER_VERTEX_NORMALS_WEIGHTING_TYPE_AREA),
+            igl.internal_angles(V, F), igl.edge_lengths(V, F), igl.barycenter(V, F),
+            igl.vertex_triangle_adjacency(F, len(V)))
+
+
+def _pymeshlab_curvatures(p):
+    pml = _pymeshlab()
+    ms = pml.MeshSet()
+    ms.add_mesh(pml.Mesh(p["V"], p["F"].astype("int32")))
+    out = []
+    for kind in ("Gaussian Curvature", "Mean Curvature"):
+        ms.compute_scalar_by_discrete_curvature_per_vertex(curvaturetype=kind)
+        out.append(ms.current_mesh().vertex_scalar_array())
+    return out
+
+
+register(Workload(
+    name="attribute/curvature-torus-1M",
+    prepare=_prep_attr("curvature"),
+    pymesh=lambda p: ["attribute", p["path"], "-o", p["out"], "--add", ",".join(CURVATURES)],
+    peers={"libigl": _igl_curvatures, "pymeshlab": _pymeshlab_curvatures},
+    note="Gaussian and mean curvature per vertex. pymesh: read binary PLY + compute + write PLY "
+         "with both; libigl: massmatrix(Voronoi), gaussian_curvature, cotmatrix (in memory); "
+         "pymeshlab: compute_scalar_by_discrete_curvature_per_vertex twice (in memory)",
+    cleanup=lambda p: remove(p["out"]),
+))
+
+register(Workload(
+    name="attribute/all-torus-1M",
+    prepare=_prep_attr("all"),
+    pymesh=lambda p: ["attribute", p["path"], "-o", p["out"], "--all"],
+    peers={"libigl": _igl_all},
+    note="every predefined attribute of a triangle surface. pymesh: read + compute all + write "
+         "them all to binary PLY (~0.4 GB); libigl: curvatures, double areas, face and vertex "
+         "normals, internal angles, edge lengths, barycenters, vertex-face adjacency (in memory)",
+    cleanup=lambda p: remove(p["out"]),
+))
 
 
 # ----------------------------------------------------------------------------------------------

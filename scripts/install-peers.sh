@@ -25,6 +25,8 @@ pins="numpy==2.4.6
 meshio==5.3.5
 trimesh==5.2.4
 pymeshlab==2025.7.post1
+libigl==2.6.3
+scipy==1.17.1
 rich==15.0.0
 markdown-it-py==4.3.0
 mdurl==0.1.2
@@ -39,7 +41,7 @@ vpy="$venv/bin/python"
 log() { printf 'install-peers: %s\n' "$*" >&2; }
 
 imports_ok() {
-    "$vpy" -c 'import numpy, meshio, trimesh, pymeshlab' >/dev/null 2>&1
+    "$vpy" -c 'import numpy, meshio, trimesh, pymeshlab, igl, scipy' >/dev/null 2>&1
 }
 
 if [[ -x "$vpy" && -f "$marker" && "$(cat "$marker")" == "$want_hash" ]] && imports_ok; then
@@ -60,7 +62,7 @@ reqs="$(mktemp)"
 trap 'rm -f "$reqs"' EXIT
 printf '%s\n' "$pins" >"$reqs"
 
-log "installing pinned peers (numpy, meshio, trimesh, pymeshlab) ..."
+log "installing pinned peers (numpy, meshio, trimesh, pymeshlab, libigl, scipy) ..."
 "$vpy" -m pip install --quiet --disable-pip-version-check --no-input -r "$reqs" >&2
 
 if ! "$vpy" -c 'import numpy, meshio, trimesh, pymeshlab; pymeshlab.MeshSet()' >&2; then
@@ -68,5 +70,5 @@ if ! "$vpy" -c 'import numpy, meshio, trimesh, pymeshlab; pymeshlab.MeshSet()' >
     exit 2
 fi
 printf '%s\n' "$want_hash" >"$marker"
-log "ok: $("$vpy" -c 'import importlib.metadata as m; print(", ".join(n + " " + m.version(n) for n in ("numpy", "meshio", "trimesh", "pymeshlab")))' 2>/dev/null)"
+log "ok: $("$vpy" -c 'import importlib.metadata as m; print(", ".join(n + " " + m.version(n) for n in ("numpy", "meshio", "trimesh", "pymeshlab", "libigl", "scipy")))' 2>/dev/null)"
 printf '%s\n' "$vpy"
