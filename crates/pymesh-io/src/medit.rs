@@ -31,6 +31,7 @@ use std::io::Write;
 
 use pymesh_core::volume::boundary_faces;
 use pymesh_core::{Domain, Mesh};
+use rayon::prelude::*;
 
 use crate::error::{IoError, quote};
 use crate::poly::{Polygons, spread_rows};
@@ -627,6 +628,9 @@ impl Bin<'_> {
     }
 }
 
+/// Records per parallel chunk of the binary reader.
+const CHUNK: usize = 1 << 14;
+
 pub(crate) fn read_binary(
     bytes: &[u8],
     _opts: &ReadOptions,
@@ -707,24 +711,45 @@ pub(crate) fn read_binary(
                     return Err(IoError::binary(pos as u64, "a second Vertices section"));
                 }
                 let rec = dim * rsz + isz;
-                let (n, mut at) = r.count_at(body, end, rec, "Vertices")?;
-                s.verts.reserve(n * dim);
-                s.vrefs.reserve(n);
-                for i in 0..n {
-                    for _ in 0..dim {
-                        let x = r.real_at(at)?;
-                        if !x.is_finite() {
-                            return Err(IoError::binary(
-                                at as u64,
-                                format!("vertex {i}: coordinate {x} is not a finite number"),
-                            ));
+                let (n, at0) = r.count_at(body, end, rec, "Vertices")?;
+                // Fixed-size records: decoded in parallel chunks; the first error in file
+                // order is reported.
+                let mut verts = vec![0f64; n * dim];
+                let mut vrefs = vec![0f64; n];
+                let r = &r;
+                let done: Vec<Result<(), IoError>> = verts
+                    .par_chunks_mut(CHUNK * dim.max(1))
+                    .zip(vrefs.par_chunks_mut(CHUNK))
+                    .enumerate()
+                    .map(|(c, (vs, rs))| {
+                        let mut at = at0 + c * CHUNK * rec;
+                        for (j, (v, rf)) in vs.chunks_exact_mut(dim).zip(rs.iter_mut()).enumerate()
+                        {
+                            for o in v.iter_mut() {
+                                let x = r.real_at(at)?;
+                                if !x.is_finite() {
+                                    return Err(IoError::binary(
+                                        at as u64,
+                                        format!(
+                                            "vertex {}: coordinate {x} is not a finite number",
+                                            c * CHUNK + j
+                                        ),
+                                    ));
+                                }
+                                *o = x;
+                                at += rsz;
+                            }
+                            *rf = r.int_at(at)? as f64;
+                            at += isz;
                         }
-                        s.verts.push(x);
-                        at += rsz;
-                    }
-                    s.vrefs.push(r.int_at(at)? as f64);
-                    at += isz;
+                        Ok(())
+                    })
+                    .collect();
+                for d in done {
+                    d?;
                 }
+                s.verts = verts;
+                s.vrefs = vrefs;
                 s.has_vertices = true;
             }
             KW_TRIANGLES | KW_QUADS | KW_TETS | KW_HEXES => {
@@ -734,31 +759,53 @@ pub(crate) fn read_binary(
                     .unwrap_or(0);
                 let (name, _, k) = ELEMENTS[slot];
                 let nv = s.num_vertices();
-                let (n, mut at) = r.count_at(body, end, (k + 1) * isz, name)?;
+                let (n, at) = r.count_at(body, end, (k + 1) * isz, name)?;
                 let e = &mut s.elems[slot];
                 if !e.present {
                     e.checked = true;
                 }
                 e.present = true;
                 e.checked &= nv.is_some();
-                e.idx.reserve(n * k);
-                e.refs.reserve(n);
                 let limit = nv.map_or(i64::from(u32::MAX), |nv| nv as i64);
-                for _ in 0..n {
-                    for _ in 0..k {
-                        let v = r.int_at(at)?;
-                        if v < 1 || v > limit {
-                            let of = nv.map_or(String::new(), |nv| format!(" ({nv} vertices)"));
-                            return Err(IoError::binary(
-                                at as u64,
-                                format!("{name}: vertex index {v} out of range{of}"),
-                            ));
+                let rec = (k + 1) * isz;
+                let mut idx = vec![0u32; n * k];
+                let mut refs = vec![0f64; n];
+                let r = &r;
+                let done: Vec<Result<(), IoError>> = idx
+                    .par_chunks_mut(CHUNK * k)
+                    .zip(refs.par_chunks_mut(CHUNK))
+                    .enumerate()
+                    .map(|(c, (is, rs))| {
+                        let mut at = at + c * CHUNK * rec;
+                        for (el, rf) in is.chunks_exact_mut(k).zip(rs.iter_mut()) {
+                            for o in el.iter_mut() {
+                                let v = r.int_at(at)?;
+                                if v < 1 || v > limit {
+                                    let of =
+                                        nv.map_or(String::new(), |nv| format!(" ({nv} vertices)"));
+                                    return Err(IoError::binary(
+                                        at as u64,
+                                        format!("{name}: vertex index {v} out of range{of}"),
+                                    ));
+                                }
+                                *o = (v - 1) as u32;
+                                at += isz;
+                            }
+                            *rf = r.int_at(at)? as f64;
+                            at += isz;
                         }
-                        e.idx.push((v - 1) as u32);
-                        at += isz;
-                    }
-                    e.refs.push(r.int_at(at)? as f64);
-                    at += isz;
+                        Ok(())
+                    })
+                    .collect();
+                for d in done {
+                    d?;
+                }
+                if e.idx.is_empty() {
+                    e.idx = idx;
+                    e.refs = refs;
+                } else {
+                    e.idx.extend_from_slice(&idx);
+                    e.refs.extend_from_slice(&refs);
                 }
             }
             KW_END => {
