@@ -211,7 +211,15 @@ impl Mesh {
         if nv > u32::MAX as usize {
             return Err(MeshError::TooManyVertices(nv));
         }
-        if let Some(pos) = self.vertices.iter().position(|x| !x.is_finite()) {
+        // Parallel scans; `position_first` keeps the first offender in array order.
+        use rayon::prelude::*;
+        const MIN: usize = 1 << 16;
+        if let Some(pos) = self
+            .vertices
+            .par_iter()
+            .with_min_len(MIN)
+            .position_first(|x| !x.is_finite())
+        {
             return Err(MeshError::NonFiniteVertex {
                 vertex: pos / self.dim,
                 value: self.vertices[pos],
@@ -221,7 +229,11 @@ impl Mesh {
             ("face", &self.faces, self.vertex_per_face),
             ("voxel", &self.voxels, self.vertex_per_voxel),
         ] {
-            if let Some(pos) = data.iter().position(|&i| i as usize >= nv) {
+            if let Some(pos) = data
+                .par_iter()
+                .with_min_len(MIN)
+                .position_first(|&i| i as usize >= nv)
+            {
                 return Err(MeshError::IndexOutOfBounds {
                     what,
                     element: pos / k,
