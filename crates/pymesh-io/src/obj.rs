@@ -473,6 +473,214 @@ fn parse_chunk(
     Ok(part)
 }
 
+/// One chunk parsed on its own, indices left relative where they depend on what
+/// came before (the common case of a well-formed file: one parallel pass).
+struct FastPart {
+    verts: Vec<f64>,
+    dim: Option<usize>,
+    polys: Polygons,
+    /// (corner position in `polys`, index relative to the chunk's first vertex).
+    fix: Vec<(usize, i64)>,
+    max_v: u64,
+    max_vt: u64,
+    max_vn: u64,
+    /// Smallest negative-index target relative to the chunk's first vt / vn.
+    min_vt: i64,
+    min_vn: i64,
+    counts: Counts,
+    faces: usize,
+    arities: std::collections::BTreeMap<usize, usize>,
+}
+
+/// Parses a chunk without knowing what precedes it; `None` on anything unusual
+/// (an error, an index 0, ...), which the exact two-pass parse then reports.
+fn fast_chunk(text: &[u8], line0: usize) -> Option<FastPart> {
+    let mut lines = Lines {
+        b: text,
+        pos: 0,
+        line: line0,
+    };
+    let mut p = FastPart {
+        verts: Vec::new(),
+        dim: None,
+        polys: Polygons::new(),
+        fix: Vec::new(),
+        max_v: 0,
+        max_vt: 0,
+        max_vn: 0,
+        min_vt: 0,
+        min_vn: 0,
+        counts: Counts::default(),
+        faces: 0,
+        arities: Default::default(),
+    };
+    let c = &mut p.counts;
+    let mut corners: Vec<u32> = Vec::new();
+    let mut rel: Vec<(usize, i64)> = Vec::new();
+    while let Some((line, text)) = lines.next_line() {
+        let text = strip_comment(&text);
+        let mut toks = tokens(text);
+        let Some(kw) = toks.next() else { continue };
+        c.recognised += 1;
+        match kw {
+            b"v" => {
+                let mut n = 0usize;
+                let mut xyz = [0.0f64; 3];
+                for t in toks {
+                    if n < 3 {
+                        xyz[n] = coord(t, line).ok()?;
+                    }
+                    n += 1;
+                }
+                if n < 2 {
+                    return None;
+                }
+                let d = n.min(3);
+                if *p.dim.get_or_insert(d) != d {
+                    return None;
+                }
+                if n > 3 {
+                    c.extra_values += 1;
+                }
+                p.verts.extend_from_slice(&xyz[..d]);
+            }
+            b"f" | b"fo" => {
+                let nv = (p.verts.len() / p.dim.unwrap_or(3)) as i64;
+                corners.clear();
+                rel.clear();
+                for t in toks {
+                    let mut parts = t.split(|&ch| ch == b'/');
+                    let v = parse_i64(parts.next().unwrap_or(b""))?;
+                    let vt = parts.next();
+                    let vn = parts.next();
+                    if parts.next().is_some() {
+                        return None;
+                    }
+                    match v {
+                        0 => return None,
+                        v if v > 0 => {
+                            p.max_v = p.max_v.max(v as u64);
+                            corners.push(u32::try_from(v - 1).ok()?);
+                        }
+                        v => {
+                            rel.push((corners.len(), nv + v));
+                            corners.push(0);
+                        }
+                    }
+                    for (r, count, max, min) in [
+                        (vt, c.vt as i64, &mut p.max_vt, &mut p.min_vt),
+                        (vn, c.vn as i64, &mut p.max_vn, &mut p.min_vn),
+                    ] {
+                        if let Some(r) = r.filter(|s| !s.is_empty()) {
+                            match parse_i64(r)? {
+                                0 => return None,
+                                i if i > 0 => *max = (*max).max(i as u64),
+                                i => *min = (*min).min(count + i),
+                            }
+                        }
+                    }
+                }
+                p.faces += 1;
+                *p.arities.entry(corners.len()).or_insert(0) += 1;
+                if corners.len() < 3 {
+                    c.small_faces += 1;
+                } else {
+                    let at = p.polys.len();
+                    p.fix.extend(rel.iter().map(|&(j, r)| (at + j, r)));
+                    p.polys.push(&corners);
+                }
+            }
+            b"vt" => c.vt += 1,
+            b"vn" => c.vn += 1,
+            b"vp" => c.vp += 1,
+            b"l" => c.l += 1,
+            b"p" => c.p += 1,
+            b"g" => c.g += 1,
+            b"o" => c.o += 1,
+            b"s" => c.s += 1,
+            b"usemtl" => c.usemtl += 1,
+            b"mtllib" => c.mtllib += 1,
+            kw if FREEFORM.contains(&kw) => c.freeform += 1,
+            _ => {
+                c.recognised -= 1;
+                c.unknown += 1;
+                if c.first_unknown.is_none() {
+                    c.first_unknown = Some((line, quote(text)));
+                }
+            }
+        }
+    }
+    Some(p)
+}
+
+/// The one-pass parallel read of a well-formed file (see [`fast_chunk`]); `None`
+/// sends the file to the exact two-pass read.
+fn read_one_pass(texts: &[&[u8]], line_bases: &[usize], info: &mut ReadInfo) -> Option<Mesh> {
+    use rayon::prelude::*;
+    let parts: Vec<Option<FastPart>> = texts
+        .par_iter()
+        .zip(line_bases)
+        .map(|(t, &l)| fast_chunk(t, l))
+        .collect();
+    let parts: Vec<FastPart> = parts.into_iter().collect::<Option<_>>()?;
+    let dim = parts.iter().find_map(|p| p.dim);
+    if parts.iter().any(|p| p.dim.is_some() && p.dim != dim) {
+        return None;
+    }
+    let d = dim.unwrap_or(3);
+    let (mut nv, mut nvt, mut nvn) = (0i64, 0i64, 0i64);
+    let mut polys = Polygons::new();
+    let mut c = Counts::default();
+    let mut faces = 0usize;
+    let mut arities = std::collections::BTreeMap::new();
+    let mut verts = Vec::with_capacity(parts.iter().map(|p| p.verts.len()).sum());
+    let (mut max_v, mut max_vt, mut max_vn) = (0u64, 0u64, 0u64);
+    for mut p in parts {
+        // Negative references must land at or after the first element of the file.
+        if nvt + p.min_vt < 0 || nvn + p.min_vn < 0 {
+            return None;
+        }
+        for &(at, r) in &p.fix {
+            let v = u32::try_from(nv + r).ok()?;
+            p.polys.set(at, v);
+        }
+        nv += (p.verts.len() / d) as i64;
+        nvt += p.counts.vt as i64;
+        nvn += p.counts.vn as i64;
+        max_v = max_v.max(p.max_v);
+        max_vt = max_vt.max(p.max_vt);
+        max_vn = max_vn.max(p.max_vn);
+        verts.extend_from_slice(&p.verts);
+        polys.append(p.polys);
+        faces += p.faces;
+        for (k, n) in p.arities {
+            *arities.entry(k).or_insert(0) += n;
+        }
+        c.merge(p.counts);
+    }
+    // Positive references are checked against the final counts (forward references
+    // are allowed, as in the sequential parse).
+    if max_v > nv as u64 || max_vt > nvt as u64 || max_vn > nvn as u64 {
+        return None;
+    }
+    if c.recognised == 0 && c.first_unknown.is_some() {
+        return None;
+    }
+    info.num_input_faces += faces;
+    for (k, n) in arities {
+        *info.face_arities.entry(k).or_insert(0) += n;
+    }
+    #[cfg(test)]
+    ONE_PASS.with(|h| h.set(h.get() + 1));
+    Some(finish(verts, d, polys, c, info))
+}
+
+#[cfg(test)]
+thread_local! {
+    /// Reads that took the one-pass path on this thread (the tests check it ran).
+    static ONE_PASS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
 /// Reads OBJ in two parallel passes over line-aligned chunks: the first counts each
 /// chunk's `v`/`vt`/`vn` statements and lines, so that the second can parse every
 /// chunk on its own with the exact indices, line numbers and vertex slots a
@@ -508,6 +716,11 @@ fn read_chunked(bytes: &[u8], info: &mut ReadInfo, chunk: usize) -> Result<Mesh,
             Some(l)
         })
         .collect();
+    if texts.len() > 1
+        && let Some(mesh) = read_one_pass(&texts, &line_bases, info)
+    {
+        return Ok(mesh);
+    }
     let scans: Vec<Scan> = texts
         .par_iter()
         .zip(&line_bases)
@@ -575,6 +788,11 @@ fn read_chunked(bytes: &[u8], info: &mut ReadInfo, chunk: usize) -> Result<Mesh,
         }
     }
 
+    Ok(finish(verts, dim, polys, c, info))
+}
+
+/// The report of what was dropped, the face policy, and the mesh.
+fn finish(verts: Vec<f64>, dim: usize, polys: Polygons, c: Counts, info: &mut ReadInfo) -> Mesh {
     let d = &mut info.dropped;
     let mut drop = |n: usize, what: &str, key: &str| {
         if n > 0 {
@@ -611,13 +829,13 @@ fn read_chunked(bytes: &[u8], info: &mut ReadInfo, chunk: usize) -> Result<Mesh,
     }
 
     let faces = polys.finish(&verts, dim, info);
-    Ok(Mesh {
+    Mesh {
         dim,
         vertices: verts,
         faces: faces.faces,
         vertex_per_face: faces.vertex_per_face,
         ..Mesh::empty(dim)
-    })
+    }
 }
 
 /// Writes a number as [`push_num`] formats it.
@@ -744,10 +962,10 @@ mod tests {
                 big += "usemtl m\nweird line\nf 1 2\n";
             }
         }
-        big += "f 1 2 61\n";
+        big += "f 1 2 60\n";
         let texts = [
             big.clone(),
-            big.replace("f 1 2 61", "f 1 2 99"),
+            big.replace("f 1 2 60", "f 1 2 99"),
             big.replace("v 30 2 0.5", "v 30 2"),
             big.replace("v 40 5 0.5", "v 40 x 0.5"),
             big.replace("f -1 -2/-1 44//1", "f -1 -2/-9 44//1"),
@@ -757,6 +975,7 @@ mod tests {
             "nothing here\nat all\n".into(),
             String::new(),
         ];
+        let before = ONE_PASS.with(|h| h.get());
         for t in &texts {
             let mut i0 = ReadInfo::default();
             let want = read_chunked(t.as_bytes(), &mut i0, usize::MAX);
@@ -773,6 +992,8 @@ mod tests {
                 }
             }
         }
+        // The one-pass path ran (on the well-formed texts, in several chunks).
+        assert!(ONE_PASS.with(|h| h.get()) >= before + 5);
     }
 
     #[test]

@@ -48,6 +48,16 @@ impl Polygons {
         self.arity.push(face.len() as u32);
     }
 
+    /// Number of corners held.
+    pub(crate) fn len(&self) -> usize {
+        self.idx.len()
+    }
+
+    /// Sets corner `at` (a position in push order) to vertex `v`.
+    pub(crate) fn set(&mut self, at: usize, v: u32) {
+        self.idx[at] = v;
+    }
+
     /// Adds the polygons of `other` after these.
     pub(crate) fn append(&mut self, other: Polygons) {
         if self.arity.is_empty() {
