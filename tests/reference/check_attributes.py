@@ -26,8 +26,10 @@ is 0 and the curvatures undefined in both tools).
 
 pymeshlab's discrete curvatures (`compute_scalar_by_discrete_curvature_per_vertex`, Meyer et al.,
 the same formulas) are compared on interior vertices: their sign must agree wherever
-|value| is above 1e-3 of the mesh's mean, and their median relative difference must be
-below 1e-4 (MeshLab stores coordinates as float32, so bitwise agreement is not expected).
+|value| is above 1e-3 of the mesh's mean, and the median of |ours − theirs| / (|theirs| + mean
+|theirs|) must be below 1e-4. MeshLab computes in float32, so bitwise agreement is not expected,
+and near-flat vertices (CAD parts such as fandisk) have angle defects at float32 rounding level,
+hence the mean in the denominator.
 
 Prints one line per check and closes with `attributes: N passed, M failed, K skipped`; exits 1 if
 any check failed. Skips (exit 0) when the corpus, the peers or the pymesh binary are missing.
@@ -179,10 +181,12 @@ def check_mesh(np, igl, meshio, pymeshlab, exe, path, rel, verbose):
         o, t = ours[interior], theirs[interior]
         big = np.abs(t) > 1e-3 * np.mean(np.abs(t))
         sign_ok = np.mean(np.sign(o[big]) == np.sign(t[big])) if big.any() else 1.0
+        scale = np.mean(np.abs(t)) if t.size else 0.0
         with np.errstate(divide="ignore", invalid="ignore"):
-            relerr = np.median(np.abs(o[big] - t[big]) / np.abs(t[big])) if big.any() else 0.0
+            relerr = (np.median(np.abs(o[big] - t[big]) / (np.abs(t[big]) + scale))
+                      if big.any() else 0.0)
         report(sign_ok == 1.0 and relerr < 1e-4,
-               "%s %s vs pymeshlab: signs agree on %.4f%% of %d vertices, median relative "
+               "%s %s vs pymeshlab: signs agree on %.4f%% of %d vertices, median scaled "
                "difference %.2e" % (rel, kind, 100 * sign_ok, int(big.sum()), relerr), verbose)
 
 
