@@ -65,6 +65,8 @@ class Workload:
     check_input: Optional[str] = None           # who wrote the input ("meshio"): a pymesh failure
                                                 # on it is recorded in the row's note
     verify: Optional[Callable[[dict], Optional[str]]] = None  # p -> problem with pymesh's output
+    report_time: Optional[str] = None           # time pymesh by this key of its report's
+                                                # "timings" (file p["report"]), not the wall time
 
 
 WORKLOADS: List[Workload] = []
@@ -874,7 +876,8 @@ def _prep_attr(name):
         V = np.ascontiguousarray(m.points, dtype=float)
         F = np.ascontiguousarray(m.cells_dict["triangle"], dtype=np.int64)
         return {"size": size_text(2 * nu * nv, os.path.getsize(path), nu * nv), "path": path,
-                "out": workdir("attr_%s.ply" % name), "V": V, "F": F}
+                "out": workdir("attr_%s.ply" % name), "report": workdir("attr_%s.json" % name),
+                "V": V, "F": F}
     return prep
 
 
@@ -926,11 +929,15 @@ register(Workload(
 register(Workload(
     name="attribute/all-torus-1M",
     prepare=_prep_attr("all"),
-    pymesh=lambda p: ["attribute", p["path"], "-o", p["out"], "--all"],
+    pymesh=lambda p: ["attribute", p["path"], "-o", p["out"], "--all", "--timings",
+                      "--report", p["report"]],
     peers={"libigl": _igl_all},
-    note="every predefined attribute of a triangle surface. pymesh: read + compute all + write "
-         "them all to binary PLY (~0.4 GB); libigl: curvatures, double areas, face and vertex "
-         "normals, internal angles, edge lengths, barycenters, vertex-face adjacency (in memory)",
+    report_time="compute",
+    note="every predefined attribute of a triangle surface (31). pymesh: the compute phase of "
+         "`attribute --all` (its report's timings.compute; the run also reads the PLY and writes "
+         "~0.4 GB of attributes, which this VM's page cache takes seconds to absorb); libigl: "
+         "curvatures, double areas, face and vertex normals, internal angles, edge lengths, "
+         "barycenters, vertex-face adjacency (in memory)",
     cleanup=lambda p: remove(p["out"]),
 ))
 
@@ -988,7 +995,13 @@ def run_workload(w, exe, runs, skip_pymesh=False):
     if exe and not skip_pymesh:
         log("  pymesh %s" % " ".join(w.pymesh(p)))
         rss = []
-        row["pymesh"] = measure("pymesh", pymesh_call(exe, w.pymesh(p), rss))
+        call = pymesh_call(exe, w.pymesh(p), rss)
+        if w.report_time:
+            def call(base=call, key=w.report_time):
+                base()
+                with open(p["report"]) as fh:
+                    return Elapsed(json.load(fh)["timings"][key])
+        row["pymesh"] = measure("pymesh", call)
         if rss:
             row["pymesh"]["peak_rss"] = max(rss)      # over the warm-up and every timed run
             row["pymesh"]["rss_samples"] = rss
