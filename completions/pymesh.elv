@@ -32,6 +32,8 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand info 'Print PyMesh''s meshstat report of each mesh as JSON'
             cand check 'Check mesh properties; exit 0 when all hold, 1 when one fails'
             cand convert 'Convert between formats, keeping attributes where the output format can hold them'
+            cand attribute 'Add, convert, import, rename and remove attributes; --list the predefined ones'
+            cand highlight 'Mark what is wrong with a mesh as per-element attributes (PyMesh''s highlight_*.py)'
             cand completions 'Print a shell completion script (generates completions/)'
             cand man 'Write man pages into a directory (generates man/)'
             cand help 'Print this message or the help of the given subcommand(s)'
@@ -251,6 +253,7 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand --extended 'Add connectivity, duplicates, degeneracies, manifoldness, orientation'
             cand --pretty 'Pretty-print the JSON'
             cand --json 'Print JSON even when stdout is a terminal (which otherwise gets a table)'
+            cand --quality 'Add `quality`: statistics of the element quality measures (aspect ratio, edge ratio, radius ratios, angles, AMIPS, symmetric Dirichlet) of the faces, or of the tets'
             cand --timings 'Add read and compute timings (seconds)'
             cand -q 'Print less (no warnings, no progress, no check summary)'
             cand --quiet 'Print less (no warnings, no progress, no check summary)'
@@ -311,6 +314,67 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand -V 'Print version'
             cand --version 'Print version'
         }
+        &'pymesh;attribute'= {
+            cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
+            cand --add 'Predefined attributes to compute (comma-separated, repeatable; see --list)'
+            cand --convert 'Attribute to move to another element kind (stored, or predefined and computed)'
+            cand --to 'The element kind --convert moves to'
+            cand --as 'Name of the --convert result (default: NAME with its domain prefix replaced)'
+            cand --rename 'Rename attribute OLD to NEW (repeatable)'
+            cand --remove 'Remove an attribute (comma-separated, repeatable)'
+            cand --import 'Attribute values from a .dmat, .csv or .txt file: one row per element of --domain'
+            cand --formula 'Attribute values from a formula evaluated for every element of --domain'
+            cand --name 'Name of the --import or --formula attribute'
+            cand --domain 'Element kind of the --import or --formula attribute'
+            cand -f 'Output format (default: from the output extension; required for stdout)'
+            cand --format 'Output format (default: from the output extension; required for stdout)'
+            cand --quantization 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)'
+            cand --msh-version 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1'
+            cand --report 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)'
+            cand -o 'Output file, `-` for stdout. Written atomically'
+            cand --output 'Output file, `-` for stdout. Written atomically'
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --list 'Print every predefined attribute: name, domain and meaning'
+            cand --json 'With --list: print a JSON array instead of lines'
+            cand --all 'Compute every predefined attribute defined on this mesh'
+            cand --ascii 'Write the text encoding of a format that has a binary one (PLY, STL)'
+            cand --float 'Write 32-bit floats instead of doubles'
+            cand --pretty 'Pretty-print the report'
+            cand --timings 'Add timings (seconds) to the report; off by default so reports are reproducible'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help (see more with ''--help'')'
+            cand --help 'Print help (see more with ''--help'')'
+            cand -V 'Print version'
+            cand --version 'Print version'
+        }
+        &'pymesh;highlight'= {
+            cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
+            cand -o 'Output file, `-` for stdout. Written atomically'
+            cand --output 'Output file, `-` for stdout. Written atomically'
+            cand -f 'Output format (default: from the output extension; required for stdout)'
+            cand --format 'Output format (default: from the output extension; required for stdout)'
+            cand --quantization 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)'
+            cand --msh-version 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1'
+            cand --report 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)'
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --ascii 'Write the text encoding of a format that has a binary one (PLY, STL)'
+            cand --float 'Write 32-bit floats instead of doubles'
+            cand --pretty 'Pretty-print the report'
+            cand --timings 'Add timings (seconds) to the report; off by default so reports are reproducible'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help (see more with ''--help'')'
+            cand --help 'Print help (see more with ''--help'')'
+            cand -V 'Print version'
+            cand --version 'Print version'
+        }
         &'pymesh;completions'= {
             cand -j 'Worker threads (default: all cores). Output is identical for any value'
             cand --threads 'Worker threads (default: all cores). Output is identical for any value'
@@ -340,6 +404,8 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand info 'Print PyMesh''s meshstat report of each mesh as JSON'
             cand check 'Check mesh properties; exit 0 when all hold, 1 when one fails'
             cand convert 'Convert between formats, keeping attributes where the output format can hold them'
+            cand attribute 'Add, convert, import, rename and remove attributes; --list the predefined ones'
+            cand highlight 'Mark what is wrong with a mesh as per-element attributes (PyMesh''s highlight_*.py)'
             cand completions 'Print a shell completion script (generates completions/)'
             cand man 'Write man pages into a directory (generates man/)'
             cand help 'Print this message or the help of the given subcommand(s)'
@@ -369,6 +435,10 @@ set edit:completion:arg-completer[pymesh] = {|@words|
         &'pymesh;help;check'= {
         }
         &'pymesh;help;convert'= {
+        }
+        &'pymesh;help;attribute'= {
+        }
+        &'pymesh;help;highlight'= {
         }
         &'pymesh;help;completions'= {
         }

@@ -33,6 +33,8 @@ complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "generate" -d 'Generat
 complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "info" -d 'Print PyMesh\'s meshstat report of each mesh as JSON'
 complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "check" -d 'Check mesh properties; exit 0 when all hold, 1 when one fails'
 complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "convert" -d 'Convert between formats, keeping attributes where the output format can hold them'
+complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "attribute" -d 'Add, convert, import, rename and remove attributes; --list the predefined ones'
+complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "highlight" -d 'Mark what is wrong with a mesh as per-element attributes (PyMesh\'s highlight_*.py)'
 complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "completions" -d 'Print a shell completion script (generates completions/)'
 complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "man" -d 'Write man pages into a directory (generates man/)'
 complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "help" -d 'Print this message or the help of the given subcommand(s)'
@@ -188,6 +190,7 @@ complete -c pymesh -n "__fish_pymesh_using_subcommand info" -s j -l threads -d '
 complete -c pymesh -n "__fish_pymesh_using_subcommand info" -s x -l extended -d 'Add connectivity, duplicates, degeneracies, manifoldness, orientation'
 complete -c pymesh -n "__fish_pymesh_using_subcommand info" -l pretty -d 'Pretty-print the JSON'
 complete -c pymesh -n "__fish_pymesh_using_subcommand info" -l json -d 'Print JSON even when stdout is a terminal (which otherwise gets a table)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand info" -l quality -d 'Add `quality`: statistics of the element quality measures (aspect ratio, edge ratio, radius ratios, angles, AMIPS, symmetric Dirichlet) of the faces, or of the tets'
 complete -c pymesh -n "__fish_pymesh_using_subcommand info" -l timings -d 'Add read and compute timings (seconds)'
 complete -c pymesh -n "__fish_pymesh_using_subcommand info" -s q -l quiet -d 'Print less (no warnings, no progress, no check summary)'
 complete -c pymesh -n "__fish_pymesh_using_subcommand info" -s v -l verbose -d 'Print more about what is done (repeatable)'
@@ -228,6 +231,55 @@ complete -c pymesh -n "__fish_pymesh_using_subcommand convert" -s q -l quiet -d 
 complete -c pymesh -n "__fish_pymesh_using_subcommand convert" -s v -l verbose -d 'Print more about what is done (repeatable)'
 complete -c pymesh -n "__fish_pymesh_using_subcommand convert" -s h -l help -d 'Print help'
 complete -c pymesh -n "__fish_pymesh_using_subcommand convert" -s V -l version -d 'Print version'
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -l input-format -d 'Input format (default: from the extension; for stdin, sniffed from the content)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -l add -d 'Predefined attributes to compute (comma-separated, repeatable; see --list)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -l convert -d 'Attribute to move to another element kind (stored, or predefined and computed)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -l to -d 'The element kind --convert moves to' -r -f -a "vertex\t'One row per vertex'
+face\t'One row per face'
+voxel\t'One row per voxel (tet or hex)'"
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -l as -d 'Name of the --convert result (default: NAME with its domain prefix replaced)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -l rename -d 'Rename attribute OLD to NEW (repeatable)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -l remove -d 'Remove an attribute (comma-separated, repeatable)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -l import -d 'Attribute values from a .dmat, .csv or .txt file: one row per element of --domain' -r -F
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -l formula -d 'Attribute values from a formula evaluated for every element of --domain' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -l name -d 'Name of the --import or --formula attribute' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -l domain -d 'Element kind of the --import or --formula attribute' -r -f -a "vertex\t'One row per vertex'
+face\t'One row per face'
+voxel\t'One row per voxel (tet or hex)'"
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -s f -l format -d 'Output format (default: from the output extension; required for stdout)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -l quantization -d 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -l msh-version -d 'Gmsh version for .msh output: 2.2 (PyMesh\'s) or 4.1' -r -f -a "2.2\t''
+4.1\t''"
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -l report -d 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)' -r -F
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -s o -l output -d 'Output file, `-` for stdout. Written atomically' -r -F
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -s j -l threads -d 'Worker threads (default: all cores). Output is identical for any value' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -l list -d 'Print every predefined attribute: name, domain and meaning'
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -l json -d 'With --list: print a JSON array instead of lines'
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -l all -d 'Compute every predefined attribute defined on this mesh'
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -l ascii -d 'Write the text encoding of a format that has a binary one (PLY, STL)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -l float -d 'Write 32-bit floats instead of doubles'
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -l pretty -d 'Pretty-print the report'
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -l timings -d 'Add timings (seconds) to the report; off by default so reports are reproducible'
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -s q -l quiet -d 'Print less (no warnings, no progress, no check summary)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -s v -l verbose -d 'Print more about what is done (repeatable)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -s h -l help -d 'Print help (see more with \'--help\')'
+complete -c pymesh -n "__fish_pymesh_using_subcommand attribute" -s V -l version -d 'Print version'
+complete -c pymesh -n "__fish_pymesh_using_subcommand highlight" -l input-format -d 'Input format (default: from the extension; for stdin, sniffed from the content)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand highlight" -s o -l output -d 'Output file, `-` for stdout. Written atomically' -r -F
+complete -c pymesh -n "__fish_pymesh_using_subcommand highlight" -s f -l format -d 'Output format (default: from the output extension; required for stdout)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand highlight" -l quantization -d 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand highlight" -l msh-version -d 'Gmsh version for .msh output: 2.2 (PyMesh\'s) or 4.1' -r -f -a "2.2\t''
+4.1\t''"
+complete -c pymesh -n "__fish_pymesh_using_subcommand highlight" -l report -d 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)' -r -F
+complete -c pymesh -n "__fish_pymesh_using_subcommand highlight" -s j -l threads -d 'Worker threads (default: all cores). Output is identical for any value' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand highlight" -l ascii -d 'Write the text encoding of a format that has a binary one (PLY, STL)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand highlight" -l float -d 'Write 32-bit floats instead of doubles'
+complete -c pymesh -n "__fish_pymesh_using_subcommand highlight" -l pretty -d 'Pretty-print the report'
+complete -c pymesh -n "__fish_pymesh_using_subcommand highlight" -l timings -d 'Add timings (seconds) to the report; off by default so reports are reproducible'
+complete -c pymesh -n "__fish_pymesh_using_subcommand highlight" -s q -l quiet -d 'Print less (no warnings, no progress, no check summary)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand highlight" -s v -l verbose -d 'Print more about what is done (repeatable)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand highlight" -s h -l help -d 'Print help (see more with \'--help\')'
+complete -c pymesh -n "__fish_pymesh_using_subcommand highlight" -s V -l version -d 'Print version'
 complete -c pymesh -n "__fish_pymesh_using_subcommand completions" -s j -l threads -d 'Worker threads (default: all cores). Output is identical for any value' -r
 complete -c pymesh -n "__fish_pymesh_using_subcommand completions" -s q -l quiet -d 'Print less (no warnings, no progress, no check summary)'
 complete -c pymesh -n "__fish_pymesh_using_subcommand completions" -s v -l verbose -d 'Print more about what is done (repeatable)'
@@ -238,13 +290,15 @@ complete -c pymesh -n "__fish_pymesh_using_subcommand man" -s q -l quiet -d 'Pri
 complete -c pymesh -n "__fish_pymesh_using_subcommand man" -s v -l verbose -d 'Print more about what is done (repeatable)'
 complete -c pymesh -n "__fish_pymesh_using_subcommand man" -s h -l help -d 'Print help'
 complete -c pymesh -n "__fish_pymesh_using_subcommand man" -s V -l version -d 'Print version'
-complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert completions man help" -f -a "generate" -d 'Generate a procedural mesh (box, icosphere, cylinder, tube, tetrahedron, dodecahedron)'
-complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert completions man help" -f -a "info" -d 'Print PyMesh\'s meshstat report of each mesh as JSON'
-complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert completions man help" -f -a "check" -d 'Check mesh properties; exit 0 when all hold, 1 when one fails'
-complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert completions man help" -f -a "convert" -d 'Convert between formats, keeping attributes where the output format can hold them'
-complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert completions man help" -f -a "completions" -d 'Print a shell completion script (generates completions/)'
-complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert completions man help" -f -a "man" -d 'Write man pages into a directory (generates man/)'
-complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert completions man help" -f -a "help" -d 'Print this message or the help of the given subcommand(s)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight completions man help" -f -a "generate" -d 'Generate a procedural mesh (box, icosphere, cylinder, tube, tetrahedron, dodecahedron)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight completions man help" -f -a "info" -d 'Print PyMesh\'s meshstat report of each mesh as JSON'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight completions man help" -f -a "check" -d 'Check mesh properties; exit 0 when all hold, 1 when one fails'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight completions man help" -f -a "convert" -d 'Convert between formats, keeping attributes where the output format can hold them'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight completions man help" -f -a "attribute" -d 'Add, convert, import, rename and remove attributes; --list the predefined ones'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight completions man help" -f -a "highlight" -d 'Mark what is wrong with a mesh as per-element attributes (PyMesh\'s highlight_*.py)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight completions man help" -f -a "completions" -d 'Print a shell completion script (generates completions/)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight completions man help" -f -a "man" -d 'Write man pages into a directory (generates man/)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight completions man help" -f -a "help" -d 'Print this message or the help of the given subcommand(s)'
 complete -c pymesh -n "__fish_pymesh_using_subcommand help; and __fish_seen_subcommand_from generate" -f -a "box" -d 'Axis-aligned box of cells, split into triangles/tets (or quads/hexes); adds `cell_index`'
 complete -c pymesh -n "__fish_pymesh_using_subcommand help; and __fish_seen_subcommand_from generate" -f -a "icosphere" -d 'Icosphere: a subdivided icosahedron projected to the sphere (10·4^r+2 vertices)'
 complete -c pymesh -n "__fish_pymesh_using_subcommand help; and __fish_seen_subcommand_from generate" -f -a "cylinder" -d 'Cylinder, or conical frustum, from p0 to p1'

@@ -14,6 +14,8 @@ Examples:
   pymesh info ball.ply --extended --pretty
   pymesh generate box -o - --format ply | pymesh convert - --input-format ply -o box.obj
   pymesh check box.obj --closed --manifold --oriented
+  pymesh attribute box.obj -o box.ply --add vertex_normal,face_area
+  pymesh highlight boundary-edges scan.obj -o scan.ply
 
 Exit codes: 0 success, 1 a check answered no, 2 error.
 Use `-` for stdin/stdout; formats come from --format/--input-format, the extension, or (stdin) the content.";
@@ -60,6 +62,12 @@ pub enum Command {
     /// Convert between formats, keeping attributes where the output format can hold them.
     #[command(after_help = CONVERT_AFTER)]
     Convert(ConvertArgs),
+    /// Add, convert, import, rename and remove attributes; --list the predefined ones.
+    #[command(after_help = ATTRIBUTE_AFTER, allow_negative_numbers = true)]
+    Attribute(AttributeArgs),
+    /// Mark what is wrong with a mesh as per-element attributes (PyMesh's highlight_*.py).
+    #[command(after_help = HIGHLIGHT_AFTER)]
+    Highlight(HighlightArgs),
     /// Print a shell completion script (generates completions/).
     #[command(hide = true)]
     Completions(CompletionsArgs),
@@ -74,6 +82,13 @@ edge length / area / volume statistics (ave_, min_, p25_, median_, p75_, p90_, p
 bad_ counts non-finite values), total_area, volume_estimation; with --extended components,
 isolated/duplicated vertices, duplicated and degenerate faces, boundary edges and loops,
 inverted elements, oriented, closed, vertex/edge manifold, Euler characteristic.
+With --quality, `quality` holds for the voxels of a volume mesh, else the faces, the statistics
+(min, max, mean, p5, p50, p95 of the finite values, count, undefined) of each quality measure
+of PyMesh's distortion.py defined there: face_aspect_ratio, face_edge_ratio,
+face_radius_edge_ratio, face_radius_ratio, face_min_angle, face_max_angle, face_amips,
+face_symmetric_dirichlet; voxel_edge_ratio, voxel_radius_edge_ratio, voxel_radius_ratio,
+voxel_min/max_dihedral_angle, voxel_amips, voxel_symmetric_dirichlet (null where not defined,
+e.g. triangle measures on quads).
 Flat 3D meshes (every z exactly 0) are reported as 2D, as PyMesh's meshstat does.
 Files that hold no mesh get their own counts (`kind`: plc for .poly/.smesh, wire for .wire,
 matrix for .dmat). One input prints one object, several print an array.
@@ -81,6 +96,7 @@ matrix for .dmat). One input prints one object, several print an array.
 Examples:
   pymesh info bunny.obj
   pymesh info bunny.obj --extended --pretty
+  pymesh info brain.1.node --quality --pretty          # tet quality statistics
   pymesh info brain.1.node                             # reads brain.1.ele/.face too
   cat part.stl | pymesh info - --input-format stl
   pymesh info a.ply b.ply --require closed,manifold   # exit 1 unless both hold";
@@ -105,6 +121,66 @@ Examples:
   pymesh convert box.ply -o box.msh --msh-version 4.1
   pymesh convert brain.1.ele -o brain.mesh             # reads brain.1.node/.ele/.face
   cat a.off | pymesh convert - --input-format off -o - --format stl > a.stl";
+
+const ATTRIBUTE_AFTER: &str = "\
+Operations run in this order, whatever the order on the command line:
+  1. --import FILE --name N --domain D   a .dmat (any width) or .csv/.txt of numbers, one row
+                                          per element (comma or whitespace separated, # comments)
+  2. --add NAME[,NAME...] / --all        predefined attributes (--list shows them); --all
+                                          skips, with a note, those not defined on this mesh
+  3. --formula EXPR --name N --domain D  per-element formula over x, y, z (vertex position or
+                                          element centroid), index, pi, e, attributes by name
+                                          or name[k]; + - * / ^, sin cos tan asin acos atan
+                                          atan2 sqrt abs exp log floor ceil pow min max
+  4. --convert NAME --to D [--as NEW]    move an attribute (stored or predefined) to vertices,
+                                          faces or voxels by PyMesh's averaging; the result is
+                                          NAME with its domain prefix replaced (vertex_x ->
+                                          face_x), else <D>_NAME, unless --as names it
+  5. --rename OLD=NEW (repeatable)
+  6. --remove NAME (repeatable)
+--import and --formula share --name and --domain, so one run takes one of them (pipe two runs
+to use both). Attributes are saved by PLY and MSH; other formats drop them with a warning. PLY
+stores each as a property of its element without the element's prefix (vertex_w as vertex
+property w), so give names their prefix (vertex_, face_, voxel_) to read them back unchanged.
+The report (--report) lists every attribute of the output with its domain, width, the number
+of elements where it is undefined (NaN/infinite, or a zero unit vector), and the min, max and
+mean of its finite values.
+
+Examples:
+  pymesh attribute --list
+  pymesh attribute bunny.obj -o bunny.ply --add vertex_normal,vertex_mean_curvature
+  pymesh attribute part.ply -o part.ply --all --report -
+  pymesh attribute ball.ply -o ball.ply --convert vertex_gaussian_curvature --to face
+  pymesh attribute ball.ply -o ball.ply --formula 'x^2 + y^2' --name vertex_r2 --domain vertex
+  pymesh attribute ball.ply -o ball.ply --import weights.csv --name face_weight --domain face
+  pymesh attribute ball.ply -o ball.ply --rename vertex_r2=vertex_rr --remove vertex_normal";
+
+const HIGHLIGHT_AFTER: &str = "\
+Each kind writes flags (1 or 0) or signs under the attribute names of PyMesh's scripts:
+  boundary-edges      boundary_vertices (vertex), boundary_faces (face: has a boundary edge)
+  boundary-vertices   boundary_vertices (vertex)
+  degenerate-faces    degenerated_faces (face: repeated index or exactly collinear points),
+                      degenerated (vertex)
+  non-manifold        faces_adj_nonmanifold_edge, faces_adj_nonmanifold_vertex (face),
+                      vertex_manifold (vertex, 1 = manifold), edge_manifold (face x corners,
+                      1 = side (i, i+1) has at most two faces)
+  non-oriented-edges  non_oriented (vertex: end of an edge two faces traverse the same way)
+  zero-area-faces     zero_faces (vertex of a face of area exactly 0), zero_area_faces (face)
+  inverted-tets       orientation (voxel: +1 positive volume, 0 flat, -1 inverted)
+  delaunay            delaunay (voxel: +1 strictly locally Delaunay, 0 cospherical, -1 not:
+                      a neighbour's opposite vertex is inside the circumsphere, or the tet is flat)
+  self-intersections  not available yet: needs the exact intersection detector of the boolean
+                      engine (issue 6)
+Every decision is exact (orient3d, insphere, collinearity); no tolerance. Surface kinds look at
+the faces (a volume mesh's boundary surface). The report (--report) gives the counts, and
+percentages for delaunay; -v prints them on stderr. PLY and MSH keep the attributes; PLY stores
+each as a property of its element, so reading it back adds the element's prefix
+(vertex_boundary_vertices), as PyMesh's loader does.
+
+Examples:
+  pymesh highlight boundary-edges scan.obj -o scan.ply
+  pymesh highlight non-manifold part.stl -o part.ply --report -
+  pymesh highlight delaunay brain.1.node -o brain.msh -v";
 
 /// The mesh input of a command: a path or `-`, and an optional format override.
 #[derive(Debug, Args, Clone)]
@@ -354,6 +430,10 @@ pub struct InfoArgs {
     /// Print JSON even when stdout is a terminal (which otherwise gets a table).
     #[arg(long)]
     pub json: bool,
+    /// Add `quality`: statistics of the element quality measures (aspect ratio, edge ratio,
+    /// radius ratios, angles, AMIPS, symmetric Dirichlet) of the faces, or of the tets.
+    #[arg(long)]
+    pub quality: bool,
     /// Exit 1 unless every listed property holds (comma-separated check names, e.g. closed,manifold).
     #[arg(long, value_delimiter = ',', value_name = "PROPS")]
     pub require: Vec<Property>,
@@ -472,6 +552,128 @@ pub struct ConvertArgs {
     /// Turn a flat 3D mesh (every z exactly 0) into a 2D one, as load_mesh(drop_zero_dim=True).
     #[arg(long)]
     pub drop_zero_dim: bool,
+    /// Output.
+    #[command(flatten)]
+    pub out: OutputArgs,
+}
+
+/// An element kind, as given on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DomainArg {
+    /// One row per vertex.
+    Vertex,
+    /// One row per face.
+    Face,
+    /// One row per voxel (tet or hex).
+    Voxel,
+}
+
+impl From<DomainArg> for pymesh_core::Domain {
+    fn from(d: DomainArg) -> Self {
+        match d {
+            DomainArg::Vertex => pymesh_core::Domain::Vertex,
+            DomainArg::Face => pymesh_core::Domain::Face,
+            DomainArg::Voxel => pymesh_core::Domain::Voxel,
+        }
+    }
+}
+
+fn parse_rename(s: &str) -> Result<(String, String), String> {
+    match s.split_once('=') {
+        Some((a, b)) if !a.is_empty() && !b.is_empty() => Ok((a.to_string(), b.to_string())),
+        _ => Err(format!("expected OLD=NEW, got '{s}'")),
+    }
+}
+
+/// Options of `attribute`.
+#[derive(Debug, Args)]
+#[command(mut_arg("output", |a| a.required(false).required_unless_present("list")))]
+pub struct AttributeArgs {
+    /// Input mesh (`-` = stdin); not needed with --list.
+    #[arg(value_name = "MESH", required_unless_present = "list")]
+    pub input: Option<PathBuf>,
+    /// Input format override.
+    #[command(flatten)]
+    pub format: InputFormat,
+    /// Print every predefined attribute: name, domain and meaning.
+    #[arg(long, conflicts_with_all = ["input", "output", "add", "all", "convert", "rename", "remove", "import", "formula"])]
+    pub list: bool,
+    /// With --list: print a JSON array instead of lines.
+    #[arg(long, requires = "list")]
+    pub json: bool,
+    /// Predefined attributes to compute (comma-separated, repeatable; see --list).
+    #[arg(long, value_delimiter = ',', value_name = "NAME")]
+    pub add: Vec<String>,
+    /// Compute every predefined attribute defined on this mesh.
+    #[arg(long)]
+    pub all: bool,
+    /// Attribute to move to another element kind (stored, or predefined and computed).
+    #[arg(long, value_name = "NAME", requires = "to")]
+    pub convert: Option<String>,
+    /// The element kind --convert moves to.
+    #[arg(long, value_name = "DOMAIN", requires = "convert")]
+    pub to: Option<DomainArg>,
+    /// Name of the --convert result (default: NAME with its domain prefix replaced).
+    #[arg(long = "as", value_name = "NEW", requires = "convert")]
+    pub as_name: Option<String>,
+    /// Rename attribute OLD to NEW (repeatable).
+    #[arg(long, value_name = "OLD=NEW", value_parser = parse_rename)]
+    pub rename: Vec<(String, String)>,
+    /// Remove an attribute (comma-separated, repeatable).
+    #[arg(long, value_delimiter = ',', value_name = "NAME")]
+    pub remove: Vec<String>,
+    /// Attribute values from a .dmat, .csv or .txt file: one row per element of --domain.
+    #[arg(long, value_name = "FILE", requires_all = ["name", "domain"], conflicts_with = "formula")]
+    pub import: Option<PathBuf>,
+    /// Attribute values from a formula evaluated for every element of --domain.
+    #[arg(long, value_name = "EXPR", requires_all = ["name", "domain"], allow_hyphen_values = true)]
+    pub formula: Option<String>,
+    /// Name of the --import or --formula attribute.
+    #[arg(long, value_name = "NAME")]
+    pub name: Option<String>,
+    /// Element kind of the --import or --formula attribute.
+    #[arg(long, value_name = "DOMAIN")]
+    pub domain: Option<DomainArg>,
+    /// Output (required unless --list).
+    #[command(flatten)]
+    pub out: Option<OutputArgs>,
+}
+
+/// What `highlight` marks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum HighlightKind {
+    /// Vertices and faces on boundary edges.
+    BoundaryEdges,
+    /// Vertices on boundary edges.
+    BoundaryVertices,
+    /// Faces with a repeated index or exactly collinear points.
+    DegenerateFaces,
+    /// Faces at non-manifold edges and vertices.
+    NonManifold,
+    /// Vertices of edges whose faces disagree in orientation.
+    NonOrientedEdges,
+    /// Faces of area exactly zero and their vertices.
+    ZeroAreaFaces,
+    /// Tet orientation (+1, 0, -1).
+    InvertedTets,
+    /// Local Delaunay-ness of tets (+1, 0, -1).
+    Delaunay,
+    /// Self-intersecting faces (not available yet).
+    SelfIntersections,
+}
+
+/// Options of `highlight`.
+#[derive(Debug, Args)]
+pub struct HighlightArgs {
+    /// What to highlight.
+    #[arg(value_name = "KIND")]
+    pub kind: HighlightKind,
+    /// Input mesh (`-` = stdin).
+    #[arg(value_name = "MESH")]
+    pub input: PathBuf,
+    /// Input format override.
+    #[command(flatten)]
+    pub format: InputFormat,
     /// Output.
     #[command(flatten)]
     pub out: OutputArgs,

@@ -33,6 +33,9 @@ pub fn run(g: &Global, a: InfoArgs) -> Result<Status> {
                 };
                 let mut m = meshstat(&mesh, &opts, &bar);
                 bar.finish();
+                if a.quality {
+                    m.insert("quality".into(), quality(&mesh)?);
+                }
                 if !a.require.is_empty() {
                     let mut failed = Vec::new();
                     for &p in &a.require {
@@ -47,6 +50,13 @@ pub fn run(g: &Global, a: InfoArgs) -> Result<Status> {
                 m
             }
             other => {
+                anyhow::ensure!(
+                    !a.quality,
+                    "{}: --quality needs a mesh; a {} file holds a {}",
+                    loaded.path,
+                    loaded.format,
+                    kind_name(loaded.format.kind())
+                );
                 anyhow::ensure!(
                     a.require.is_empty(),
                     "{}: --require needs a mesh; a {} file holds a {}",
@@ -82,6 +92,83 @@ pub fn run(g: &Global, a: InfoArgs) -> Result<Status> {
     }
     out.flush()?;
     Ok(status)
+}
+
+/// The quality measures `info --quality` summarises (PyMesh's distortion.py), by the
+/// part of their attribute name after the domain prefix.
+const QUALITY: &[&str] = &[
+    "aspect_ratio",
+    "edge_ratio",
+    "radius_edge_ratio",
+    "radius_ratio",
+    "min_angle",
+    "max_angle",
+    "min_dihedral_angle",
+    "max_dihedral_angle",
+    "amips",
+    "symmetric_dirichlet",
+];
+
+/// `quality`: for the voxels of a volume mesh, else the faces, the statistics of
+/// every predefined quality attribute of that element kind: `min, max, mean, p5,
+/// p50, p95` (numpy's linear percentiles) of the finite values, `count` of them and
+/// `undefined` (elements where the measure has no value). A measure not defined on
+/// this mesh (a triangle measure on quads) is `null`.
+fn quality(mesh: &pymesh_core::Mesh) -> Result<Value> {
+    use pymesh_algo::AlgoError;
+    use pymesh_algo::attributes::{attribute_names, compute_attribute};
+    use pymesh_core::Domain;
+    let domain = if mesh.num_voxels() > 0 {
+        Domain::Voxel
+    } else {
+        Domain::Face
+    };
+    let mut q = Map::new();
+    q.insert("element".into(), json!(domain.name()));
+    q.insert("num_elements".into(), json!(mesh.count(domain)));
+    for info in attribute_names().iter().filter(|i| {
+        i.domain == domain
+            && i.name
+                .strip_prefix(domain.name())
+                .and_then(|r| r.strip_prefix('_'))
+                .is_some_and(|r| QUALITY.contains(&r))
+    }) {
+        let v = match compute_attribute(mesh, info.name) {
+            Ok(c) => measure_stats(&c.attribute.values, c.undefined),
+            Err(AlgoError::Undefined { .. }) => Value::Null,
+            Err(e) => anyhow::bail!("--quality: {}: {e}", info.name),
+        };
+        q.insert(info.name.into(), v);
+    }
+    Ok(Value::Object(q))
+}
+
+/// min, max, mean, p5, p50, p95 of the finite values (stats::Summary; p5 by the same
+/// linear interpolation), their count and the undefined count.
+fn measure_stats(values: &[f64], undefined: usize) -> Value {
+    use pymesh_core::stats::Summary;
+    let Some(s) = Summary::of(values) else {
+        return json!({"count": 0, "undefined": undefined, "min": null, "max": null,
+                      "mean": null, "p5": null, "p50": null, "p95": null});
+    };
+    let mut finite: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();
+    let n = finite.len();
+    // numpy's linear percentile 5: between order statistics lo and lo + 1.
+    let pos = (n - 1) as f64 * 0.05;
+    let lo = pos.floor() as usize;
+    let (_, &mut a, rest) = finite.select_nth_unstable_by(lo, f64::total_cmp);
+    let b = rest.iter().copied().min_by(f64::total_cmp).unwrap_or(a);
+    let p5 = a + (b - a) * (pos - lo as f64);
+    json!({
+        "count": s.count,
+        "undefined": undefined,
+        "min": s.min,
+        "max": s.max,
+        "mean": s.ave,
+        "p5": p5,
+        "p50": s.median,
+        "p95": s.p95,
+    })
 }
 
 /// A two-column table for people at a terminal.

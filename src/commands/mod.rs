@@ -1,9 +1,11 @@
 //! One module per subcommand; `run` dispatches.
 
+mod attribute;
 mod check;
 mod convert;
 mod generate;
 mod generated;
+mod highlight;
 mod info;
 
 use anyhow::{Context, Result};
@@ -26,6 +28,8 @@ pub fn run(cli: Cli) -> Result<Status> {
         Command::Info(args) => info::run(g, args),
         Command::Check(args) => check::run(g, args),
         Command::Convert(args) => convert::run(g, args),
+        Command::Attribute(args) => attribute::run(g, args),
+        Command::Highlight(args) => highlight::run(g, args),
         Command::Completions(args) => generated::completions(args),
         Command::Man(args) => generated::man(args),
     }

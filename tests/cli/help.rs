@@ -15,6 +15,8 @@ const COMMANDS: &[&[&str]] = &[
     &["info"],
     &["check"],
     &["convert"],
+    &["attribute"],
+    &["highlight"],
     &["completions"],
     &["man"],
 ];

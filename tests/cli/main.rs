@@ -1,11 +1,14 @@
 //! The one integration-test binary of the CLI (one module per concern).
 
+mod attribute;
 mod common;
 mod corpus;
 mod errors;
 mod generate;
 mod generated;
 mod help;
+mod highlight;
 mod info;
 mod pipelines;
+mod quality;
 mod roundtrip;

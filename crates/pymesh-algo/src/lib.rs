@@ -6,6 +6,7 @@
 
 pub mod attributes;
 pub mod generate;
+pub mod highlight;
 pub mod meshstat;
 
 /// Why an algorithm refused its input.

@@ -29,6 +29,27 @@ pub fn orient3d(a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3]) -> i8 {
     -sign(robust::orient3d(c3(a), c3(b), c3(c), c3(d)))
 }
 
+/// Where `e` lies relative to the sphere through `a, b, c, d`: +1 strictly inside,
+/// -1 strictly outside, 0 on it (the five points are cospherical). Exact.
+///
+/// Any orientation of `(a, b, c, d)` is accepted (the sign is corrected by the exact
+/// [`orient3d`]); when the four points are coplanar they have no circumsphere and
+/// the answer is `None`.
+pub fn insphere(a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3], e: [f64; 3]) -> Option<i8> {
+    let o = orient3d(a, b, c, d);
+    if o == 0 {
+        return None;
+    }
+    let c3 = |p: [f64; 3]| Coord3D {
+        x: p[0],
+        y: p[1],
+        z: p[2],
+    };
+    // Shewchuk's insphere is positive inside for his positive orientation, which is
+    // our negative one (see `orient3d`).
+    Some(-o * sign(robust::insphere(c3(a), c3(b), c3(c), c3(d), c3(e))))
+}
+
 /// Whether three 3D points are exactly collinear.
 ///
 /// Points are collinear in 3D iff their projections onto the three coordinate
@@ -64,6 +85,19 @@ mod tests {
         assert_eq!(orient3d(o, [1., 0., 0.], [0., 1., 0.], [0., 0., 1.]), 1);
         assert_eq!(orient3d(o, [0., 1., 0.], [1., 0., 0.], [0., 0., 1.]), -1);
         assert_eq!(orient3d(o, [1., 0., 0.], [0., 1., 0.], [1., 1., 0.]), 0);
+    }
+
+    #[test]
+    fn insphere_either_orientation() {
+        let (a, b, c, d) = ([0., 0., 0.], [1., 0., 0.], [0., 1., 0.], [0., 0., 1.]);
+        for (p, q) in [(b, c), (c, b)] {
+            // Circumsphere: centre (0.5, 0.5, 0.5), radius^2 0.75.
+            assert_eq!(insphere(a, p, q, d, [0.25, 0.25, 0.25]), Some(1));
+            assert_eq!(insphere(a, p, q, d, [2., 2., 2.]), Some(-1));
+            assert_eq!(insphere(a, p, q, d, [1., 1., 1.]), Some(0));
+            assert_eq!(insphere(a, p, q, d, [1., 1., 0.]), Some(0));
+        }
+        assert_eq!(insphere(a, b, c, [1., 1., 0.], d), None);
     }
 
     #[test]
