@@ -918,11 +918,14 @@ def _pymeshlab_curvatures(p):
 register(Workload(
     name="attribute/curvature-torus-1M",
     prepare=_prep_attr("curvature"),
-    pymesh=lambda p: ["attribute", p["path"], "-o", p["out"], "--add", ",".join(CURVATURES)],
+    pymesh=lambda p: ["attribute", p["path"], "-o", p["out"], "--add", ",".join(CURVATURES),
+                      "--timings", "--report", p["report"]],
     peers={"libigl": _igl_curvatures, "pymeshlab": _pymeshlab_curvatures},
-    note="Gaussian and mean curvature per vertex. pymesh: read binary PLY + compute + write PLY "
-         "with both; libigl: massmatrix(Voronoi), gaussian_curvature, cotmatrix (in memory); "
-         "pymeshlab: compute_scalar_by_discrete_curvature_per_vertex twice (in memory)",
+    report_time="compute",
+    note="Gaussian and mean curvature per vertex. pymesh: the compute phase of `attribute --add` "
+         "(its report's timings.compute, like the peers' in-memory calls; the whole run also "
+         "reads and writes the PLY); libigl: massmatrix(Voronoi), gaussian_curvature, cotmatrix; "
+         "pymeshlab: compute_scalar_by_discrete_curvature_per_vertex twice",
     cleanup=lambda p: remove(p["out"]),
 ))
 

@@ -12,7 +12,7 @@ use std::time::Instant;
 use anyhow::{Context, Result, anyhow, bail};
 use pymesh_algo::AlgoError;
 use pymesh_algo::attributes::{
-    add_attribute, attribute_names, compute_all, convert_attribute_counted, formula_attribute,
+    attribute_names, compute_all, compute_attributes, convert_attribute_counted, formula_attribute,
     remove_attribute, rename_attribute,
 };
 use pymesh_core::{Attribute, Domain, Mesh};
@@ -145,18 +145,25 @@ pub fn run(g: &Global, a: AttributeArgs) -> Result<Status> {
             );
         }
     }
-    for name in &a.add {
-        if a.all && touched.get(name).is_some_and(|t| t.operation == "add") {
-            continue;
+    // All --add names in one shared computation (curvatures share angles, cotangents
+    // and Voronoi areas).
+    let wanted: Vec<&str> = a
+        .add
+        .iter()
+        .filter(|n| !(a.all && touched.get(*n).is_some_and(|t| t.operation == "add")))
+        .map(String::as_str)
+        .collect();
+    if !wanted.is_empty() {
+        for (name, c) in compute_attributes(&mesh, &wanted).map_err(|e| anyhow!("--add: {e}"))? {
+            mesh.attributes.insert(name.clone(), c.attribute);
+            touched.insert(
+                name,
+                Touched {
+                    operation: "add",
+                    undefined: Some(c.undefined),
+                },
+            );
         }
-        let undefined = add_attribute(&mut mesh, name).map_err(|e| anyhow!("--add: {e}"))?;
-        touched.insert(
-            name.clone(),
-            Touched {
-                operation: "add",
-                undefined: Some(undefined),
-            },
-        );
     }
 
     // 3. formula

@@ -60,12 +60,15 @@ pub fn run(g: &Global, a: ConvertArgs) -> Result<Status> {
             dropped.join(", ")
         );
     }
-    plan.write_data(&loaded.data)?;
+    // Checked before writing: a refused report must leave no output behind.
     if let Some(path) = &a.out.report {
         anyhow::ensure!(
             !(plan.is_stdout() && path.as_os_str() == "-"),
             "--report - needs the mesh to go to a file (-o PATH)"
         );
+    }
+    plan.write_data(&loaded.data)?;
+    if let Some(path) = &a.out.report {
         fields.insert("dropped".into(), json!(dropped));
         fields.insert("drop_zero_dim".into(), json!(flattened));
         if a.out.timings {

@@ -83,6 +83,13 @@ pub fn run(_g: &Global, args: Generate) -> Result<Status> {
     // A surface format gets the boundary surface; `cell_index` needs PLY. Documented, so silent.
     let dropped = plan.fit(&mut mesh);
     let generated = start.elapsed().as_secs_f64();
+    // Checked before writing: a refused report must leave no output behind.
+    if let Some(path) = &out.report {
+        anyhow::ensure!(
+            !(plan.is_stdout() && path.as_os_str() == "-"),
+            "--report - needs the mesh to go to a file (-o PATH)"
+        );
+    }
     plan.write(&mesh)?;
     if let Some(path) = &out.report {
         let mut fields = Map::new();
@@ -101,10 +108,6 @@ pub fn run(_g: &Global, args: Generate) -> Result<Status> {
                 json!({"generate": generated, "total": start.elapsed().as_secs_f64()}),
             );
         }
-        anyhow::ensure!(
-            !(plan.is_stdout() && path.as_os_str() == "-"),
-            "--report - needs the mesh to go to a file (-o PATH)"
-        );
         let report = envelope(
             &format!("generate {name}"),
             vec![],

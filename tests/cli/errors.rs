@@ -84,3 +84,32 @@ fn usage_errors_exit_2() {
         .code(2);
     ok(&["--version"]);
 }
+
+#[test]
+fn report_to_stdout_with_the_mesh_on_stdout_writes_nothing() {
+    let cube = fixture("surface").join("square.obj");
+    for args in [
+        vec![
+            "convert",
+            s(&cube),
+            "-o",
+            "-",
+            "--format",
+            "ply",
+            "--report",
+            "-",
+        ],
+        vec![
+            "generate", "box", "-o", "-", "--format", "ply", "--report", "-",
+        ],
+    ] {
+        let out = pymesh().args(&args).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(out.stdout.is_empty(), "{args:?} wrote to stdout");
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert!(
+            err.contains("--report - needs the mesh to go to a file"),
+            "{err}"
+        );
+    }
+}

@@ -951,3 +951,35 @@ fn timing_compute_all_on_a_million_faces() {
         }
     }
 }
+
+#[test]
+fn several_at_once_equal_one_at_a_time() {
+    let m = generate_icosphere(2.0, &[0.5, 0.0, -1.0], 3).unwrap();
+    let names = [
+        "vertex_mean_curvature",
+        "vertex_gaussian_curvature",
+        "face_area",
+        "vertex_mean_curvature",
+        "edge_length",
+    ];
+    let many = pymesh_algo::attributes::compute_attributes(&m, &names).unwrap();
+    let got: Vec<&str> = many.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(
+        got,
+        [
+            "vertex_mean_curvature",
+            "vertex_gaussian_curvature",
+            "face_area",
+            "edge_length"
+        ]
+    );
+    for (name, c) in &many {
+        let one = compute_attribute(&m, name).unwrap();
+        assert_eq!(c.attribute, one.attribute, "{name}");
+        assert_eq!(c.undefined, one.undefined, "{name}");
+    }
+    assert!(matches!(
+        pymesh_algo::attributes::compute_attributes(&m, &["face_area", "face_aera"]),
+        Err(AlgoError::UnknownAttribute { .. })
+    ));
+}

@@ -230,6 +230,24 @@ impl<'a> Context<'a> {
         c
     }
 
+    /// Computes the attributes of registry indices `idx` (distinct) and moves them
+    /// out, in that order.
+    pub fn take_some(mut self, idx: &[usize]) -> Vec<Result<Computed, AlgoError>> {
+        let names = registry::attribute_names();
+        for &i in idx {
+            let _ = self.get(names[i].name);
+        }
+        idx.iter()
+            .map(|&i| {
+                let mut c = self.results[i].take().expect("computed above");
+                if let Ok(c) = &mut c {
+                    self.fill_shared(names[i].name, c);
+                }
+                c
+            })
+            .collect()
+    }
+
     /// Computes every attribute and moves them out, in registry order.
     pub fn take_all(mut self) -> Vec<(&'static str, Result<Computed, AlgoError>)> {
         for a in registry::attribute_names() {

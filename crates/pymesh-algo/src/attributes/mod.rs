@@ -100,6 +100,31 @@ pub fn add_attribute(mesh: &mut Mesh, name: &str) -> Result<usize, AlgoError> {
     Ok(c.undefined)
 }
 
+/// Computes several predefined attributes, sharing intermediate results (face
+/// measures, corner angles and cotangents, Voronoi areas): `--add a,b,c` costs about
+/// what its most expensive member does. One entry per distinct name, in order.
+///
+/// # Errors
+/// As [`compute_attribute`], for the first name that fails (unknown names are found
+/// before anything is computed).
+pub fn compute_attributes(
+    mesh: &Mesh,
+    names: &[&str],
+) -> Result<Vec<(String, Computed)>, AlgoError> {
+    let mut idx: Vec<usize> = Vec::new();
+    for n in names {
+        let i = registry::lookup(n)?;
+        if !idx.contains(&i) {
+            idx.push(i);
+        }
+    }
+    let taken = Context::new(mesh)?.take_some(&idx);
+    idx.iter()
+        .zip(taken)
+        .map(|(&i, c)| Ok((attribute_names()[i].name.to_string(), c?)))
+        .collect()
+}
+
 /// Computes every predefined attribute (PyMesh's `--all`), sharing intermediate
 /// results; one entry per name of [`attribute_names`], in that order, each the
 /// attribute or why it is not defined on this mesh.
