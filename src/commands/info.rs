@@ -116,7 +116,7 @@ const QUALITY: &[&str] = &[
 /// this mesh (a triangle measure on quads) is `null`.
 fn quality(mesh: &pymesh_core::Mesh) -> Result<Value> {
     use pymesh_algo::AlgoError;
-    use pymesh_algo::attributes::{attribute_names, compute_attribute};
+    use pymesh_algo::attributes::{attribute_names, compute_attributes_each};
     use pymesh_core::Domain;
     let domain = if mesh.num_voxels() > 0 {
         Domain::Voxel
@@ -126,19 +126,27 @@ fn quality(mesh: &pymesh_core::Mesh) -> Result<Value> {
     let mut q = Map::new();
     q.insert("element".into(), json!(domain.name()));
     q.insert("num_elements".into(), json!(mesh.count(domain)));
-    for info in attribute_names().iter().filter(|i| {
-        i.domain == domain
-            && i.name
-                .strip_prefix(domain.name())
-                .and_then(|r| r.strip_prefix('_'))
-                .is_some_and(|r| QUALITY.contains(&r))
-    }) {
-        let v = match compute_attribute(mesh, info.name) {
+    let names: Vec<&str> = attribute_names()
+        .iter()
+        .filter(|i| {
+            i.domain == domain
+                && i.name
+                    .strip_prefix(domain.name())
+                    .and_then(|r| r.strip_prefix('_'))
+                    .is_some_and(|r| QUALITY.contains(&r))
+        })
+        .map(|i| i.name)
+        .collect();
+    // One shared computation: the measures reuse edge lengths, areas and angles.
+    let each =
+        compute_attributes_each(mesh, &names).map_err(|e| anyhow::anyhow!("--quality: {e}"))?;
+    for (name, r) in each {
+        let v = match r {
             Ok(c) => measure_stats(&c.attribute.values, c.undefined),
             Err(AlgoError::Undefined { .. }) => Value::Null,
-            Err(e) => anyhow::bail!("--quality: {}: {e}", info.name),
+            Err(e) => anyhow::bail!("--quality: {name}: {e}"),
         };
-        q.insert(info.name.into(), v);
+        q.insert(name.into(), v);
     }
     Ok(Value::Object(q))
 }

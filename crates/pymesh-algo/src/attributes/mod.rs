@@ -125,6 +125,30 @@ pub fn compute_attributes(
         .collect()
 }
 
+/// An attribute's name and its computation (or why it is not defined).
+pub type Named = (&'static str, Result<Computed, AlgoError>);
+
+/// As [`compute_attributes`], but each name gets its own result (a name not defined
+/// on this mesh does not stop the others).
+///
+/// # Errors
+/// An unknown name or an invalid mesh, before anything is computed.
+pub fn compute_attributes_each(mesh: &Mesh, names: &[&str]) -> Result<Vec<Named>, AlgoError> {
+    let mut idx: Vec<usize> = Vec::new();
+    for n in names {
+        let i = registry::lookup(n)?;
+        if !idx.contains(&i) {
+            idx.push(i);
+        }
+    }
+    let taken = Context::new(mesh)?.take_some(&idx);
+    Ok(idx
+        .iter()
+        .zip(taken)
+        .map(|(&i, c)| (attribute_names()[i].name, c))
+        .collect())
+}
+
 /// Computes every predefined attribute (PyMesh's `--all`), sharing intermediate
 /// results; one entry per name of [`attribute_names`], in that order, each the
 /// attribute or why it is not defined on this mesh.
