@@ -125,3 +125,44 @@ impl Csr {
         &self.slots[self.offsets[v]..self.offsets[v + 1]]
     }
 }
+
+#[cfg(test)]
+mod csr_tests {
+    use super::*;
+
+    #[test]
+    fn csr_is_the_counting_sort_for_any_split() {
+        // Enough elements for the parallel split; random indices over few vertices.
+        let mut state = 5u64;
+        let (nv, k) = (1000usize, 3usize);
+        let elements: Vec<u32> = (0..k * 100_000)
+            .map(|_| {
+                state = state
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                ((state >> 33) % nv as u64) as u32
+            })
+            .collect();
+        // The definition: for each vertex, its corners in increasing order.
+        let mut want: Vec<Vec<Slot>> = vec![Vec::new(); nv];
+        for (e, el) in elements.chunks_exact(k).enumerate() {
+            for (j, &i) in el.iter().enumerate() {
+                want[i as usize].push(Slot {
+                    corner: (e * k + j) as u32,
+                    next: el[(j + 1) % k],
+                    prev: el[(j + k - 1) % k],
+                });
+            }
+        }
+        for threads in [1, 2, 3] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let csr = pool.install(|| Csr::new(&elements, nv, k));
+            for (v, w) in want.iter().enumerate() {
+                assert_eq!(csr.of(v), w.as_slice(), "vertex {v}, {threads} threads");
+            }
+        }
+    }
+}
