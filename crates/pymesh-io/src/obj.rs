@@ -241,6 +241,30 @@ struct Counts {
 }
 
 impl Counts {
+    /// Counts a statement other than `v` and `f` (`line`, `text` name an unknown one).
+    fn count(&mut self, kw: &[u8], line: usize, text: &[u8]) {
+        match kw {
+            b"vt" => self.vt += 1,
+            b"vn" => self.vn += 1,
+            b"vp" => self.vp += 1,
+            b"l" => self.l += 1,
+            b"p" => self.p += 1,
+            b"g" => self.g += 1,
+            b"o" => self.o += 1,
+            b"s" => self.s += 1,
+            b"usemtl" => self.usemtl += 1,
+            b"mtllib" => self.mtllib += 1,
+            kw if FREEFORM.contains(&kw) => self.freeform += 1,
+            _ => {
+                self.recognised -= 1;
+                self.unknown += 1;
+                if self.first_unknown.is_none() {
+                    self.first_unknown = Some((line, quote(text)));
+                }
+            }
+        }
+    }
+
     /// Adds the counts of a later chunk.
     fn merge(&mut self, o: Counts) {
         self.vt += o.vt;
@@ -447,24 +471,7 @@ fn parse_chunk(
                     part.polys.push(&corners);
                 }
             }
-            b"vt" => c.vt += 1,
-            b"vn" => c.vn += 1,
-            b"vp" => c.vp += 1,
-            b"l" => c.l += 1,
-            b"p" => c.p += 1,
-            b"g" => c.g += 1,
-            b"o" => c.o += 1,
-            b"s" => c.s += 1,
-            b"usemtl" => c.usemtl += 1,
-            b"mtllib" => c.mtllib += 1,
-            kw if FREEFORM.contains(&kw) => c.freeform += 1,
-            _ => {
-                c.recognised -= 1;
-                c.unknown += 1;
-                if c.first_unknown.is_none() {
-                    c.first_unknown = Some((line, quote(text)));
-                }
-            }
+            kw => c.count(kw, line, text),
         }
     }
     // Counts of this chunk only (the bases were for resolving).
@@ -590,24 +597,7 @@ fn fast_chunk(text: &[u8], line0: usize) -> Option<FastPart> {
                     p.polys.push(&corners);
                 }
             }
-            b"vt" => c.vt += 1,
-            b"vn" => c.vn += 1,
-            b"vp" => c.vp += 1,
-            b"l" => c.l += 1,
-            b"p" => c.p += 1,
-            b"g" => c.g += 1,
-            b"o" => c.o += 1,
-            b"s" => c.s += 1,
-            b"usemtl" => c.usemtl += 1,
-            b"mtllib" => c.mtllib += 1,
-            kw if FREEFORM.contains(&kw) => c.freeform += 1,
-            _ => {
-                c.recognised -= 1;
-                c.unknown += 1;
-                if c.first_unknown.is_none() {
-                    c.first_unknown = Some((line, quote(text)));
-                }
-            }
+            kw => c.count(kw, line, text),
         }
     }
     Some(p)
