@@ -90,28 +90,14 @@ fn get(b: &[u8], ty: Ty, big: bool) -> f64 {
     }
 }
 
-/// Decodes an index (an integer type) exactly, widened to `i64`.
+/// Decodes an index (an integer type) exactly, widened to `i64` (every PLY integer
+/// type is exact in `f64`); -1 for a float type, which the fast path never indexes by.
 #[inline(always)]
 fn get_index(b: &[u8], ty: Ty, big: bool) -> i64 {
-    macro_rules! num {
-        ($t:ty, $n:expr) => {{
-            let raw: [u8; $n] = b[..$n].try_into().expect("record size checked");
-            i64::from(if big {
-                <$t>::from_be_bytes(raw)
-            } else {
-                <$t>::from_le_bytes(raw)
-            })
-        }};
-    }
-    match ty {
-        Ty::I8 => num!(i8, 1),
-        Ty::U8 => num!(u8, 1),
-        Ty::I16 => num!(i16, 2),
-        Ty::U16 => num!(u16, 2),
-        Ty::I32 => num!(i32, 4),
-        Ty::U32 => num!(u32, 4),
-        // Not reached: only integer index types take the fast path.
-        Ty::F32 | Ty::F64 => -1,
+    if ty.is_int() {
+        get(b, ty, big) as i64
+    } else {
+        -1
     }
 }
 
