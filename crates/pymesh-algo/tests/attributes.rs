@@ -983,3 +983,29 @@ fn several_at_once_equal_one_at_a_time() {
         Err(AlgoError::UnknownAttribute { .. })
     ));
 }
+
+#[test]
+fn compute_all_equals_one_at_a_time_on_every_mesh() {
+    // --all fills the face kernels in one fused pass and builds the shared
+    // structures side by side; each value must be the single computation's, bit
+    // for bit, and each undefined count and error the same.
+    for (what, m) in zoo() {
+        for (name, all) in compute_all(&m) {
+            match (all, compute_attribute(&m, name)) {
+                (Ok(a), Ok(b)) => {
+                    let bits = |c: &Computed| -> Vec<u64> {
+                        c.attribute.values.iter().map(|x| x.to_bits()).collect()
+                    };
+                    assert_eq!(bits(&a), bits(&b), "{what}: {name}");
+                    assert_eq!(
+                        (a.attribute.width, a.undefined),
+                        (b.attribute.width, b.undefined),
+                        "{what}: {name}"
+                    );
+                }
+                (Err(a), Err(b)) => assert_eq!(a.to_string(), b.to_string(), "{what}: {name}"),
+                (a, b) => panic!("{what}: {name}: all {:?} vs one {:?}", a.is_ok(), b.is_ok()),
+            }
+        }
+    }
+}

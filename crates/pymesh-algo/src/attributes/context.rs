@@ -5,13 +5,14 @@
 
 use std::cell::OnceCell;
 
-use pymesh_core::Mesh;
+use pymesh_core::{Domain, Mesh};
 use rayon::prelude::*;
 
+use super::facewise::{self, Kernel};
 use super::linalg::{V3, angle, cross, dot, heron, norm, norm2, normalize, sub};
-use super::par::{CHUNK, Csr};
+use super::par::{CHUNK, Csr, pred, succ};
 use super::registry;
-use super::{Computed, dispatch};
+use super::{Computed, computed, dispatch};
 use crate::AlgoError;
 
 /// Per-face measures, one pass over the faces.
@@ -234,6 +235,7 @@ impl<'a> Context<'a> {
     /// out, in that order.
     pub fn take_some(mut self, idx: &[usize]) -> Vec<Result<Computed, AlgoError>> {
         let names = registry::attribute_names();
+        self.prepare(idx);
         for &i in idx {
             let _ = self.get(names[i].name);
         }
@@ -250,6 +252,8 @@ impl<'a> Context<'a> {
 
     /// Computes every attribute and moves them out, in registry order.
     pub fn take_all(mut self) -> Vec<(&'static str, Result<Computed, AlgoError>)> {
+        let all: Vec<usize> = (0..registry::attribute_names().len()).collect();
+        self.prepare(&all);
         for a in registry::attribute_names() {
             let _ = self.get(a.name);
         }
@@ -265,6 +269,79 @@ impl<'a> Context<'a> {
                 (a.name, c)
             })
             .collect()
+    }
+
+    /// Before computing the attributes of registry indices `idx`: builds the shared
+    /// structures they need side by side (the serial vertex → corner CSR on one
+    /// thread while the face passes run), then fills every face-kernel attribute
+    /// among them in one pass ([`facewise::fill`]). Only the order of work changes:
+    /// each value is what [`Context::get`] alone would give.
+    fn prepare(&self, idx: &[usize]) {
+        let names: Vec<&str> = idx
+            .iter()
+            .map(|&i| registry::attribute_names()[i].name)
+            .collect();
+        let g = self.g;
+        let kernels: Vec<(usize, &'static Kernel)> = idx
+            .iter()
+            .zip(&names)
+            .filter_map(|(&i, name)| {
+                let (kernel, triangles) = super::face_kernel(name)?;
+                let defined = !triangles || self.need_triangles(name).is_ok();
+                (defined && self.results[i].get().is_none()).then_some((i, kernel))
+            })
+            .collect();
+        if g.nf > 0 && self.face_csr.get().is_none() {
+            let csr = names.iter().any(|n| uses_face_csr(n, g));
+            let corners = self.corners.get().is_none()
+                && (kernels.iter().any(|(_, q)| q.corners)
+                    || names.iter().any(|n| CORNER_USERS.contains(n)));
+            let faces = self.faces.get().is_none()
+                && (!kernels.is_empty()
+                    || names
+                        .iter()
+                        .any(|n| SHARED.contains(n) || FACE_USERS.contains(n)));
+            if csr && (faces || corners) {
+                let (c, (fb, cb)) = rayon::join(
+                    || Csr::new(&g.mesh.faces, g.nv, g.k),
+                    || {
+                        (
+                            faces.then(|| face_basics(g)),
+                            corners.then(|| corner_basics(g)),
+                        )
+                    },
+                );
+                let _ = self.face_csr.set(c);
+                if let Some(fb) = fb {
+                    let _ = self.faces.set(fb);
+                }
+                if let Some(cb) = cb {
+                    let _ = self.corners.set(cb);
+                }
+            }
+        }
+        if kernels.len() < 2 {
+            return;
+        }
+        let corners = kernels
+            .iter()
+            .any(|(_, q)| q.corners)
+            .then(|| self.corners());
+        let only: Vec<&Kernel> = kernels.iter().map(|&(_, q)| q).collect();
+        let filled = facewise::fill(g, self.faces(), corners, &only);
+        for ((i, q), values) in kernels.into_iter().zip(filled) {
+            let width = (q.width)(&g);
+            let _ = self.results[i].set(Ok(computed(Domain::Face, width, values)));
+        }
+    }
+
+    /// A face-kernel attribute on its own (after its precondition).
+    pub fn face_kernel(&self, kernel: &Kernel) -> Computed {
+        let corners = kernel.corners.then(|| self.corners());
+        let (values, undefined) = facewise::fill(self.g, self.faces(), corners, &[kernel])
+            .pop()
+            .expect("one kernel, one result");
+        computed(Domain::Face, (kernel.width)(&self.g), (values, undefined))
     }
 
     /// Moves a face measure into its (placeholder) attribute: the measures are
@@ -346,6 +423,36 @@ impl<'a> Context<'a> {
     }
 }
 
+/// Attributes that read the corner angles or cotangents (beside the face kernels
+/// that say so).
+const CORNER_USERS: [&str; 4] = [
+    "vertex_voronoi_area",
+    "vertex_laplacian",
+    "vertex_mean_curvature",
+    "vertex_gaussian_curvature",
+];
+
+/// Attributes (beside the face kernels and [`SHARED`]) that read the face measures.
+const FACE_USERS: [&str; 7] = [
+    "vertex_normal",
+    "vertex_area",
+    "vertex_voronoi_area",
+    "vertex_mean_curvature",
+    "vertex_gaussian_curvature",
+    "vertex_dihedral_angle",
+    "edge_dihedral_angle",
+];
+
+/// Whether attribute `name` gathers over the vertex → face-corner CSR.
+fn uses_face_csr(name: &str, g: Geo) -> bool {
+    match name {
+        "vertex_index" | "vertex_volume" => false,
+        "vertex_valance" => g.nc == 0,
+        "edge_dihedral_angle" => true,
+        _ => name.starts_with("vertex_"),
+    }
+}
+
 pub(crate) fn undefined(name: &str, why: impl Into<String>) -> AlgoError {
     AlgoError::Undefined {
         name: name.to_string(),
@@ -382,7 +489,7 @@ fn face_basics(g: Geo) -> FaceBasics {
                 let l = &mut len[r * k..(r + 1) * k];
                 let l2 = &mut len2[r * k..(r + 1) * k];
                 for j in 0..k {
-                    l2[j] = norm2(sub(p[(j + 1) % k], p[j]));
+                    l2[j] = norm2(sub(p[succ(j, k)], p[j]));
                     l[j] = l2[j].sqrt();
                 }
                 let c = super::linalg::centroid(&p[..k]);
@@ -464,8 +571,8 @@ fn corner_basics(g: Geo) -> CornerBasics {
                     }
                 } else {
                     for j in 0..k {
-                        let e1 = sub(p[(j + 1) % k], p[j]);
-                        let e2 = sub(p[(j + k - 1) % k], p[j]);
+                        let e1 = sub(p[succ(j, k)], p[j]);
+                        let e2 = sub(p[pred(j, k)], p[j]);
                         an[j] = angle(e1, e2);
                         co[j] = dot(e1, e2) / norm(cross(e1, e2));
                     }

@@ -116,12 +116,9 @@ fn to_vertices(
             out.fill(f64::NAN);
             return true;
         }
-        let total: f64 = corners
-            .iter()
-            .map(|s| weight[s.corner as usize / k].abs())
-            .sum();
+        let total: f64 = corners.iter().map(|s| weight[s.element(k)].abs()).sum();
         for s in corners {
-            let e = s.corner as usize / k;
+            let e = s.element(k);
             let we = if total > 0.0 {
                 weight[e].abs() / total
             } else {

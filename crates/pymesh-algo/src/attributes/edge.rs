@@ -5,7 +5,7 @@ use pymesh_core::Domain;
 
 use super::context::Context;
 use super::linalg::{V3, unit_angle};
-use super::par::rows_with;
+use super::par::{pred, rows_with, succ};
 use super::{Computed, computed};
 use crate::AlgoError;
 
@@ -43,7 +43,7 @@ pub(crate) fn dihedral_angle(ctx: &Context, name: &str) -> Result<Computed, Algo
             let face = g.face(f);
             let mut bad = false;
             for j in 0..k {
-                let (a, b) = (face[j], face[(j + 1) % k]);
+                let (a, b) = (face[j], face[succ(j, k)]);
                 if a == b {
                     out[j] = f64::NAN;
                     bad = true;
@@ -53,14 +53,16 @@ pub(crate) fn dihedral_angle(ctx: &Context, name: &str) -> Result<Computed, Algo
                 // slots at a, those with b as a spoke.
                 around.clear();
                 for s in csr.of(a as usize) {
-                    let (h, i) = (s.corner / k as u32, s.corner % k as u32);
+                    // The spokes first: most slots match neither, and need no split.
                     let twin = if s.next == b {
                         s.corner
                     } else if s.prev == b {
-                        h * k as u32 + (i + k as u32 - 1) % k as u32
+                        let (h, i) = s.split(k);
+                        (h * k + pred(i, k)) as u32
                     } else {
                         continue;
                     };
+                    let h = s.element(k) as u32;
                     if around.last().is_none_or(|&(last, _)| last != h) {
                         around.push((h, twin));
                     }

@@ -4,10 +4,9 @@
 use pymesh_core::Domain;
 
 use super::context::{Context, Geo};
+use super::facewise::Kernel;
 use super::linalg::{V3, add, cross, norm2, normalize, scale, sub};
-use super::par::rows;
 use super::{Computed, computed};
-use crate::AlgoError;
 
 /// `face_index`: #F × 1.
 pub(crate) fn index(ctx: &Context) -> Computed {
@@ -57,28 +56,21 @@ pub(crate) fn circumcenter3(a: V3, b: V3, c: V3) -> Option<V3> {
 
 /// `face_circumcenter`: #F × dim, the circumcircle's centre. Collinear triangles
 /// have none: NaN, counted. Triangles only.
-pub(crate) fn circumcenter(ctx: &Context, name: &str) -> Result<Computed, AlgoError> {
-    ctx.need_triangles(name)?;
-    let g = ctx.g;
-    let d = g.mesh.dim;
-    Ok(computed(
-        Domain::Face,
-        d,
-        rows(g.nf, d, |f, out| {
-            let p = g.face_points(f);
-            match circumcenter3(p[0], p[1], p[2]) {
-                Some(c) => {
-                    out.copy_from_slice(&c[..d]);
-                    false
-                }
-                None => {
-                    out.fill(f64::NAN);
-                    true
-                }
-            }
-        }),
-    ))
-}
+pub(crate) static CIRCUMCENTER: Kernel = Kernel {
+    width: dim,
+    points: true,
+    corners: false,
+    eval: |r, out| match circumcenter3(r.p[0], r.p[1], r.p[2]) {
+        Some(c) => {
+            out.copy_from_slice(&c[..out.len()]);
+            false
+        }
+        None => {
+            out.fill(f64::NAN);
+            true
+        }
+    },
+};
 
 /// Circumradius `abc / (4A)` from the edge lengths and |area|; ∞ when A = 0.
 #[inline]
@@ -93,45 +85,37 @@ pub(crate) fn circumradius_of(l: &[f64], area: f64) -> f64 {
 
 /// `face_circumradius`: #F × 1, `abc / (4·area)`; ∞ (counted) when the area is 0.
 /// Triangles only.
-pub(crate) fn circumradius(ctx: &Context, name: &str) -> Result<Computed, AlgoError> {
-    ctx.need_triangles(name)?;
-    let fb = ctx.faces();
-    Ok(computed(
-        Domain::Face,
-        1,
-        rows(ctx.g.nf, 1, |f, out| {
-            out[0] = circumradius_of(&fb.edge_len[3 * f..3 * f + 3], fb.area[f]);
-            out[0].is_infinite()
-        }),
-    ))
-}
+pub(crate) static CIRCUMRADIUS: Kernel = Kernel {
+    width: one,
+    points: false,
+    corners: false,
+    eval: |r, out| {
+        out[0] = circumradius_of(r.l, r.area);
+        out[0].is_infinite()
+    },
+};
 
 /// `face_incircle_center`: #F × dim, `(|bc|·a + |ca|·b + |ab|·c) / perimeter`
 /// (standard incentre; on the segment for a collinear triangle; the vertex itself
 /// for a triangle collapsed to a point, as PyMesh). Triangles only.
-pub(crate) fn incircle_center(ctx: &Context, name: &str) -> Result<Computed, AlgoError> {
-    ctx.need_triangles(name)?;
-    let (g, fb) = (ctx.g, ctx.faces());
-    let d = g.mesh.dim;
-    Ok(computed(
-        Domain::Face,
-        d,
-        rows(g.nf, d, |f, out| {
-            let p = g.face_points(f);
-            let l = &fb.edge_len[3 * f..3 * f + 3];
-            let perimeter = l[0] + l[1] + l[2];
-            let c = if perimeter == 0.0 {
-                p[0]
-            } else {
-                // Vertex i is weighted by the opposite edge: edge (i+1, i+2).
-                let s = add(add(scale(p[0], l[1]), scale(p[1], l[2])), scale(p[2], l[0]));
-                scale(s, 1.0 / perimeter)
-            };
-            out.copy_from_slice(&c[..d]);
-            false
-        }),
-    ))
-}
+pub(crate) static INCIRCLE_CENTER: Kernel = Kernel {
+    width: dim,
+    points: true,
+    corners: false,
+    eval: |r, out| {
+        let (p, l) = (&r.p, r.l);
+        let perimeter = l[0] + l[1] + l[2];
+        let c = if perimeter == 0.0 {
+            p[0]
+        } else {
+            // Vertex i is weighted by the opposite edge: edge (i+1, i+2).
+            let s = add(add(scale(p[0], l[1]), scale(p[1], l[2])), scale(p[2], l[0]));
+            scale(s, 1.0 / perimeter)
+        };
+        out.copy_from_slice(&c[..out.len()]);
+        false
+    },
+};
 
 /// Inradius `A / s` (s the semi-perimeter); 0 for a triangle collapsed to a point.
 #[inline]
@@ -141,18 +125,15 @@ pub(crate) fn inradius_of(l: &[f64], area: f64) -> f64 {
 }
 
 /// `face_incircle_radius`: #F × 1, area / semi-perimeter. Triangles only.
-pub(crate) fn incircle_radius(ctx: &Context, name: &str) -> Result<Computed, AlgoError> {
-    ctx.need_triangles(name)?;
-    let fb = ctx.faces();
-    Ok(computed(
-        Domain::Face,
-        1,
-        rows(ctx.g.nf, 1, |f, out| {
-            out[0] = inradius_of(&fb.edge_len[3 * f..3 * f + 3], fb.area[f]);
-            false
-        }),
-    ))
-}
+pub(crate) static INCIRCLE_RADIUS: Kernel = Kernel {
+    width: one,
+    points: false,
+    corners: false,
+    eval: |r, out| {
+        out[0] = inradius_of(r.l, r.area);
+        false
+    },
+};
 
 fn min_max(l: &[f64]) -> (f64, f64) {
     l.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &x| {
@@ -174,62 +155,58 @@ fn ratio_max_min(l: &[f64]) -> (f64, bool) {
 /// `face_aspect_ratio`: #F × 1. Triangles: `R / 2r = abc / (8(s−a)(s−b)(s−c))`,
 /// 1 when equilateral; quads: longest / shortest edge (PyMesh). ∞ (counted) when
 /// degenerate.
-pub(crate) fn aspect_ratio(ctx: &Context) -> Computed {
-    let (k, fb) = (ctx.g.k, ctx.faces());
-    computed(
-        Domain::Face,
-        1,
-        rows(ctx.g.nf, 1, |f, out| {
-            let l = &fb.edge_len[k * f..k * (f + 1)];
-            let (v, bad) = if k == 3 {
-                let s = 0.5 * (l[0] + l[1] + l[2]);
-                let den = 8.0 * (s - l[0]) * (s - l[1]) * (s - l[2]);
-                if den > 0.0 {
-                    (l[0] * l[1] * l[2] / den, false)
-                } else {
-                    (f64::INFINITY, true)
-                }
+pub(crate) static ASPECT_RATIO: Kernel = Kernel {
+    width: one,
+    points: false,
+    corners: false,
+    eval: |r, out| {
+        let l = r.l;
+        let (v, bad) = if l.len() == 3 {
+            let s = 0.5 * (l[0] + l[1] + l[2]);
+            let den = 8.0 * (s - l[0]) * (s - l[1]) * (s - l[2]);
+            if den > 0.0 {
+                (l[0] * l[1] * l[2] / den, false)
             } else {
-                ratio_max_min(l)
-            };
-            out[0] = v;
-            bad
-        }),
-    )
-}
+                (f64::INFINITY, true)
+            }
+        } else {
+            ratio_max_min(l)
+        };
+        out[0] = v;
+        bad
+    },
+};
 
 /// `face_edge_ratio`: #F × 1, longest / shortest edge; ∞ (counted) when an edge
 /// has length 0.
-pub(crate) fn edge_ratio(ctx: &Context) -> Computed {
-    let (k, fb) = (ctx.g.k, ctx.faces());
-    computed(
-        Domain::Face,
-        1,
-        rows(ctx.g.nf, 1, |f, out| {
-            let (v, bad) = ratio_max_min(&fb.edge_len[k * f..k * (f + 1)]);
-            out[0] = v;
-            bad
-        }),
-    )
-}
+pub(crate) static EDGE_RATIO: Kernel = Kernel {
+    width: one,
+    points: false,
+    corners: false,
+    eval: |r, out| {
+        let (v, bad) = ratio_max_min(r.l);
+        out[0] = v;
+        bad
+    },
+};
 
 /// `face_radius_edge_ratio`: #F × 1, circumradius / shortest edge; ∞ (counted)
 /// when degenerate. Triangles only.
-pub(crate) fn radius_edge_ratio(ctx: &Context, name: &str) -> Result<Computed, AlgoError> {
-    ctx.need_triangles(name)?;
-    let fb = ctx.faces();
-    Ok(computed(
-        Domain::Face,
-        1,
-        rows(ctx.g.nf, 1, |f, out| {
-            let l = &fb.edge_len[3 * f..3 * f + 3];
-            let r = circumradius_of(l, fb.area[f]);
-            let lo = min_max(l).0;
-            out[0] = if lo == 0.0 { f64::INFINITY } else { r / lo };
-            out[0].is_infinite()
-        }),
-    ))
-}
+pub(crate) static RADIUS_EDGE_RATIO: Kernel = Kernel {
+    width: one,
+    points: false,
+    corners: false,
+    eval: |r, out| {
+        let radius = circumradius_of(r.l, r.area);
+        let lo = min_max(r.l).0;
+        out[0] = if lo == 0.0 {
+            f64::INFINITY
+        } else {
+            radius / lo
+        };
+        out[0].is_infinite()
+    },
+};
 
 /// `face_voronoi_area`: #F × 3, the mixed Voronoi area of each corner (Meyer,
 /// Desbrun, Schröder, Barr 2003, "Discrete differential-geometry operators",
@@ -238,70 +215,64 @@ pub(crate) fn radius_edge_ratio(ctx: &Context, name: &str) -> Result<Computed, A
 /// gives its obtuse corner area/2 and the others area/4. Corners sum to |area|.
 /// A triangle with a zero-sine corner (degenerate, area ≈ 0) splits its area in
 /// thirds. Triangles only.
-pub(crate) fn voronoi_area(ctx: &Context, name: &str) -> Result<Computed, AlgoError> {
-    ctx.need_triangles(name)?;
-    let (fb, cot) = (ctx.faces(), &ctx.corners().cot);
-    Ok(computed(
-        Domain::Face,
-        3,
-        rows(ctx.g.nf, 3, |f, out| {
-            let area = fb.area[f].abs();
-            let c = &cot[3 * f..3 * f + 3];
-            let l = &fb.edge_len[3 * f..3 * f + 3];
-            if !c.iter().all(|x| x.is_finite()) {
-                out.fill(area / 3.0);
-            } else if let Some(obtuse) = c.iter().position(|&x| x < 0.0) {
-                out.fill(0.25 * area);
-                out[obtuse] = 0.5 * area;
-            } else {
-                // Corner i's edges: (i, i+1) opposite corner i+2, (i+2, i) opposite i+1.
-                for i in 0..3 {
-                    let (i1, i2) = ((i + 1) % 3, (i + 2) % 3);
-                    out[i] = (l[i] * l[i] * c[i2] + l[i2] * l[i2] * c[i1]) / 8.0;
-                }
+pub(crate) static VORONOI_AREA: Kernel = Kernel {
+    width: |_| 3,
+    points: false,
+    corners: true,
+    eval: |r, out| {
+        let (area, c, l) = (r.area.abs(), r.cot, r.l);
+        if !c.iter().all(|x| x.is_finite()) {
+            out.fill(area / 3.0);
+        } else if let Some(obtuse) = c.iter().position(|&x| x < 0.0) {
+            out.fill(0.25 * area);
+            out[obtuse] = 0.5 * area;
+        } else {
+            // Corner i's edges: (i, i+1) opposite corner i+2, (i+2, i) opposite i+1.
+            for i in 0..3 {
+                let (i1, i2) = ((i + 1) % 3, (i + 2) % 3);
+                out[i] = (l[i] * l[i] * c[i2] + l[i2] * l[i2] * c[i1]) / 8.0;
             }
-            false
-        }),
-    ))
-}
+        }
+        false
+    },
+};
 
 /// `face_frame`: 3D #F × 6, two orthonormal tangents per face: the unit vector
 /// along the longest edge (from its first corner; the first such edge on ties) and
 /// `normal × that` (PyMesh); 2D #F × 4, the identity. Degenerate faces get zeros
 /// where a vector is undefined, counted.
-pub(crate) fn frame(ctx: &Context) -> Computed {
-    let g: Geo = ctx.g;
-    if g.mesh.dim == 2 {
-        return computed(
-            Domain::Face,
-            4,
-            rows(g.nf, 4, |_, out| {
-                out.copy_from_slice(&[1.0, 0.0, 0.0, 1.0]);
-                false
-            }),
-        );
-    }
-    let fb = ctx.faces();
-    let k = g.k;
-    computed(
-        Domain::Face,
-        6,
-        rows(g.nf, 6, |f, out| {
-            let l = &fb.edge_len[k * f..k * (f + 1)];
-            let mut m = 0;
-            for j in 1..k {
-                if l[j] > l[m] {
-                    m = j;
-                }
+pub(crate) static FRAME: Kernel = Kernel {
+    width: |g| if g.mesh.dim == 2 { 4 } else { 6 },
+    points: true,
+    corners: false,
+    eval: |r, out| {
+        if r.g.mesh.dim == 2 {
+            out.copy_from_slice(&[1.0, 0.0, 0.0, 1.0]);
+            return false;
+        }
+        let (l, k) = (r.l, r.l.len());
+        let mut m = 0;
+        for j in 1..k {
+            if l[j] > l[m] {
+                m = j;
             }
-            let face = g.face(f);
-            let (e0, ok) = normalize(sub(g.p(face[(m + 1) % k]), g.p(face[m])));
-            // Normalised so that it is unit also on a non-planar quad, whose
-            // diagonal normal is not quite perpendicular to the edge.
-            let (e1, ok1) = normalize(cross(fb.normal[f], e0));
-            out[..3].copy_from_slice(&e0);
-            out[3..].copy_from_slice(&e1);
-            !ok || !ok1
-        }),
-    )
+        }
+        let (e0, ok) = normalize(sub(r.p[super::par::succ(m, k)], r.p[m]));
+        // Normalised so that it is unit also on a non-planar quad, whose
+        // diagonal normal is not quite perpendicular to the edge.
+        let (e1, ok1) = normalize(cross(r.normal, e0));
+        out[..3].copy_from_slice(&e0);
+        out[3..].copy_from_slice(&e1);
+        !ok || !ok1
+    },
+};
+
+/// Width 1.
+pub(crate) fn one(_: &Geo) -> usize {
+    1
+}
+
+/// Width dim.
+pub(crate) fn dim(g: &Geo) -> usize {
+    g.mesh.dim
 }

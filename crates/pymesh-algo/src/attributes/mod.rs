@@ -26,6 +26,7 @@ mod context;
 mod convert;
 mod edge;
 mod face;
+mod facewise;
 mod formula;
 mod linalg;
 mod par;
@@ -162,8 +163,36 @@ pub fn compute_all(mesh: &Mesh) -> Vec<(&'static str, Result<Computed, AlgoError
     }
 }
 
+/// The face attributes computed by a per-face [`facewise::Kernel`], and whether
+/// each is defined for triangles only.
+pub(crate) fn face_kernel(name: &str) -> Option<(&'static facewise::Kernel, bool)> {
+    Some(match name {
+        "face_circumcenter" => (&face::CIRCUMCENTER, true),
+        "face_circumradius" => (&face::CIRCUMRADIUS, true),
+        "face_incircle_center" => (&face::INCIRCLE_CENTER, true),
+        "face_incircle_radius" => (&face::INCIRCLE_RADIUS, true),
+        "face_aspect_ratio" => (&face::ASPECT_RATIO, false),
+        "face_edge_ratio" => (&face::EDGE_RATIO, false),
+        "face_radius_edge_ratio" => (&face::RADIUS_EDGE_RATIO, true),
+        "face_voronoi_area" => (&face::VORONOI_AREA, true),
+        "face_frame" => (&face::FRAME, false),
+        "face_min_angle" => (&quality::FACE_MIN_ANGLE, false),
+        "face_max_angle" => (&quality::FACE_MAX_ANGLE, false),
+        "face_radius_ratio" => (&quality::FACE_RADIUS_RATIO, true),
+        "face_amips" => (&quality::FACE_AMIPS, true),
+        "face_symmetric_dirichlet" => (&quality::FACE_SYMMETRIC_DIRICHLET, true),
+        _ => return None,
+    })
+}
+
 /// Computes attribute `name` in `ctx` (dependencies through `ctx.get`).
 pub(crate) fn dispatch(ctx: &Context, name: &str) -> Result<Computed, AlgoError> {
+    if let Some((kernel, triangles)) = face_kernel(name) {
+        if triangles {
+            ctx.need_triangles(name)?;
+        }
+        return Ok(ctx.face_kernel(kernel));
+    }
     Ok(match name {
         "vertex_index" => vertex::index(ctx),
         "vertex_normal" => vertex::normal(ctx),
@@ -182,20 +211,6 @@ pub(crate) fn dispatch(ctx: &Context, name: &str) -> Result<Computed, AlgoError>
         "face_area" => face::area(ctx),
         "face_normal" => face::normal(ctx),
         "face_centroid" => face::centroid(ctx),
-        "face_circumcenter" => face::circumcenter(ctx, name)?,
-        "face_circumradius" => face::circumradius(ctx, name)?,
-        "face_incircle_center" => face::incircle_center(ctx, name)?,
-        "face_incircle_radius" => face::incircle_radius(ctx, name)?,
-        "face_aspect_ratio" => face::aspect_ratio(ctx),
-        "face_edge_ratio" => face::edge_ratio(ctx),
-        "face_radius_edge_ratio" => face::radius_edge_ratio(ctx, name)?,
-        "face_voronoi_area" => face::voronoi_area(ctx, name)?,
-        "face_frame" => face::frame(ctx),
-        "face_min_angle" => quality::face_angle(ctx, false),
-        "face_max_angle" => quality::face_angle(ctx, true),
-        "face_radius_ratio" => quality::face_radius_ratio(ctx, name)?,
-        "face_amips" => quality::face_energy(ctx, name, false)?,
-        "face_symmetric_dirichlet" => quality::face_energy(ctx, name, true)?,
         "voxel_index" => voxel::index(ctx),
         "voxel_volume" => voxel::volume(ctx, name)?,
         "voxel_centroid" => voxel::centroid(ctx, name)?,

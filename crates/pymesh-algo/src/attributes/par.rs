@@ -82,6 +82,40 @@ pub(crate) struct Slot {
     pub prev: u32,
 }
 
+/// `(j + 1) % k` for `j < k`, without a division (k is not a constant here).
+#[inline(always)]
+pub(crate) fn succ(j: usize, k: usize) -> usize {
+    if j + 1 == k { 0 } else { j + 1 }
+}
+
+/// `(j + k − 1) % k` for `j < k`, without a division.
+#[inline(always)]
+pub(crate) fn pred(j: usize, k: usize) -> usize {
+    if j == 0 { k - 1 } else { j - 1 }
+}
+
+impl Slot {
+    /// `(element, local corner)` of this slot for elements of `k` vertices. The
+    /// arities are matched so each division is by a constant (a multiply and a
+    /// shift): a division by a runtime `k` costs more than the rest of a gather.
+    #[inline(always)]
+    pub fn split(&self, k: usize) -> (usize, usize) {
+        let c = self.corner as usize;
+        match k {
+            3 => (c / 3, c % 3),
+            4 => (c / 4, c % 4),
+            8 => (c / 8, c % 8),
+            _ => (c / k, c % k),
+        }
+    }
+
+    /// The element of this slot (see [`Slot::split`]).
+    #[inline(always)]
+    pub fn element(&self, k: usize) -> usize {
+        self.split(k).0
+    }
+}
+
 /// Vertex → element corners, compressed: the slots of vertex `v` are
 /// `slots[offsets[v]..offsets[v + 1]]`, in increasing corner order.
 #[derive(Debug, Clone, Default)]
@@ -110,8 +144,8 @@ impl Csr {
                 let at = &mut fill[i as usize];
                 slots[*at] = Slot {
                     corner: (e * k + j) as u32,
-                    next: el[(j + 1) % k],
-                    prev: el[(j + k - 1) % k],
+                    next: el[succ(j, k)],
+                    prev: el[pred(j, k)],
                 };
                 *at += 1;
             }
@@ -149,8 +183,8 @@ mod csr_tests {
             for (j, &i) in el.iter().enumerate() {
                 want[i as usize].push(Slot {
                     corner: (e * k + j) as u32,
-                    next: el[(j + 1) % k],
-                    prev: el[(j + k - 1) % k],
+                    next: el[succ(j, k)],
+                    prev: el[pred(j, k)],
                 });
             }
         }

@@ -16,89 +16,97 @@ use pymesh_core::Domain;
 use pymesh_core::geometry::tet_volume;
 
 use super::context::Context;
+use super::face::one;
+use super::facewise::{Kernel, Row};
 use super::linalg::sub;
 use super::par::rows;
 use super::{Computed, computed, voxel};
 use crate::AlgoError;
 
-/// `face_min_angle` / `face_max_angle`: #F × 1, the extreme corner angle in
-/// radians (triangles and quads). NaN (counted) when a corner has a zero-length
-/// edge, where the angle does not exist.
-pub(crate) fn face_angle(ctx: &Context, largest: bool) -> Computed {
-    let (k, fb, ang) = (ctx.g.k, ctx.faces(), &ctx.corners().angle);
-    computed(
-        Domain::Face,
-        1,
-        rows(ctx.g.nf, 1, |f, out| {
-            let l = &fb.edge_len[k * f..k * (f + 1)];
-            if l.contains(&0.0) {
-                out[0] = f64::NAN;
-                return true;
-            }
-            let a = ang[k * f..k * (f + 1)].iter().copied();
-            out[0] = if largest {
-                a.fold(f64::NEG_INFINITY, f64::max)
-            } else {
-                a.fold(f64::INFINITY, f64::min)
-            };
-            false
-        }),
-    )
+/// The extreme corner angle in radians (triangles and quads). NaN (counted) when a
+/// corner has a zero-length edge, where the angle does not exist.
+fn face_angle(r: &Row, out: &mut [f64], largest: bool) -> bool {
+    if r.l.contains(&0.0) {
+        out[0] = f64::NAN;
+        return true;
+    }
+    let a = r.ang.iter().copied();
+    out[0] = if largest {
+        a.fold(f64::NEG_INFINITY, f64::max)
+    } else {
+        a.fold(f64::INFINITY, f64::min)
+    };
+    false
 }
+
+/// `face_min_angle`: #F × 1, see [`face_angle`].
+pub(crate) static FACE_MIN_ANGLE: Kernel = Kernel {
+    width: one,
+    points: false,
+    corners: true,
+    eval: |r, out| face_angle(r, out, false),
+};
+
+/// `face_max_angle`: #F × 1, see [`face_angle`].
+pub(crate) static FACE_MAX_ANGLE: Kernel = Kernel {
+    width: one,
+    points: false,
+    corners: true,
+    eval: |r, out| face_angle(r, out, true),
+};
 
 /// `face_radius_ratio`: #F × 1, `2r / R = 8A² / (s·abc)`: 1 when equilateral,
 /// 0 when flat (r = 0 while R ≥ longest/2 > 0). NaN (counted) for a triangle
 /// collapsed to a point. Triangles only.
-pub(crate) fn face_radius_ratio(ctx: &Context, name: &str) -> Result<Computed, AlgoError> {
-    ctx.need_triangles(name)?;
-    let fb = ctx.faces();
-    Ok(computed(
-        Domain::Face,
-        1,
-        rows(ctx.g.nf, 1, |f, out| {
-            let l = &fb.edge_len[3 * f..3 * f + 3];
-            let a = fb.area[f].abs();
-            if l.iter().all(|&x| x == 0.0) {
-                out[0] = f64::NAN;
-                return true;
-            }
-            out[0] = if a == 0.0 {
-                0.0
-            } else {
-                let s = 0.5 * (l[0] + l[1] + l[2]);
-                8.0 * a * a / (s * l[0] * l[1] * l[2])
-            };
-            false
-        }),
-    ))
+pub(crate) static FACE_RADIUS_RATIO: Kernel = Kernel {
+    width: one,
+    points: false,
+    corners: false,
+    eval: |r, out| {
+        let (l, a) = (r.l, r.area.abs());
+        if l.iter().all(|&x| x == 0.0) {
+            out[0] = f64::NAN;
+            return true;
+        }
+        out[0] = if a == 0.0 {
+            0.0
+        } else {
+            let s = 0.5 * (l[0] + l[1] + l[2]);
+            8.0 * a * a / (s * l[0] * l[1] * l[2])
+        };
+        false
+    },
+};
+
+/// Conformal AMIPS of a triangle times `factor` (see the module doc); ∞ (counted)
+/// when the area is 0.
+fn face_energy(r: &Row, out: &mut [f64], factor: f64) -> bool {
+    let a = r.area.abs();
+    if a == 0.0 {
+        out[0] = f64::INFINITY;
+        return true;
+    }
+    let sq: f64 = r.l.iter().map(|x| x * x).sum();
+    out[0] = factor * sq / (2.0 * 3f64.sqrt() * a);
+    false
 }
 
-/// `face_amips` (`dirichlet = false`) or `face_symmetric_dirichlet`: #F × 1, see
-/// the module doc; ∞ (counted) when the area is 0. Triangles only.
-pub(crate) fn face_energy(
-    ctx: &Context,
-    name: &str,
-    dirichlet: bool,
-) -> Result<Computed, AlgoError> {
-    ctx.need_triangles(name)?;
-    let fb = ctx.faces();
-    let factor = if dirichlet { 2.0 } else { 1.0 };
-    Ok(computed(
-        Domain::Face,
-        1,
-        rows(ctx.g.nf, 1, |f, out| {
-            let l = &fb.edge_len[3 * f..3 * f + 3];
-            let a = fb.area[f].abs();
-            if a == 0.0 {
-                out[0] = f64::INFINITY;
-                return true;
-            }
-            let sq: f64 = l.iter().map(|x| x * x).sum();
-            out[0] = factor * sq / (2.0 * 3f64.sqrt() * a);
-            false
-        }),
-    ))
-}
+/// `face_amips`: #F × 1, `(a² + b² + c²) / (2√3·area)`. Triangles only.
+pub(crate) static FACE_AMIPS: Kernel = Kernel {
+    width: one,
+    points: false,
+    corners: false,
+    eval: |r, out| face_energy(r, out, 1.0),
+};
+
+/// `face_symmetric_dirichlet`: #F × 1, twice the AMIPS (equilateral reference).
+/// Triangles only.
+pub(crate) static FACE_SYMMETRIC_DIRICHLET: Kernel = Kernel {
+    width: one,
+    points: false,
+    corners: false,
+    eval: |r, out| face_energy(r, out, 2.0),
+};
 
 /// `voxel_min_dihedral_angle` / `voxel_max_dihedral_angle`: #C × 1, the extreme of
 /// the six `voxel_dihedral_angle`s; NaN (counted) when one is undefined. Tets only.

@@ -8,7 +8,7 @@ use pymesh_core::Domain;
 
 use super::context::Context;
 use super::linalg::{add, norm, normalize, scale, sub};
-use super::par::rows;
+use super::par::{pred, rows};
 use super::{Computed, computed, nan_unless_finite};
 use crate::AlgoError;
 
@@ -40,7 +40,7 @@ pub(crate) fn normal(ctx: &Context) -> Computed {
                 let corners = csr.of(v);
                 let mut n = [0.0; 3];
                 for s in corners {
-                    let f = s.corner as usize / k;
+                    let f = s.element(k);
                     n = add(n, scale(fb.normal[f], fb.area[f]));
                 }
                 let (n, ok) = normalize(n);
@@ -56,7 +56,7 @@ pub(crate) fn normal(ctx: &Context) -> Computed {
             let mut n = [0.0; 3];
             let here = g.p(v as u32);
             for slot in csr.of(v) {
-                let s = fb.normal[slot.corner as usize / k][2];
+                let s = fb.normal[slot.element(k)][2];
                 let prev = sub(here, g.p(slot.prev));
                 let next = sub(g.p(slot.next), here);
                 // (e_x, e_y, 0) × (0, 0, s) = (s·e_y, −s·e_x, 0).
@@ -86,7 +86,7 @@ pub(crate) fn area(ctx: &Context) -> Computed {
             out[0] = csr
                 .of(v)
                 .iter()
-                .map(|s| fb.area[s.corner as usize / k] / k as f64)
+                .map(|s| fb.area[s.element(k)] / k as f64)
                 .sum();
             false
         }),
@@ -126,7 +126,7 @@ pub(crate) fn laplacian(ctx: &Context, name: &str) -> Result<Computed, AlgoError
             let mut l = [0.0; 3];
             let here = g.p(v as u32);
             for s in csr.of(v) {
-                let (f, j) = (s.corner as usize / 3, s.corner as usize % 3);
+                let (f, j) = s.split(3);
                 // Edge to the next vertex is opposite corner j+2, to the previous j+1.
                 let w_next = 0.5 * cot[3 * f + (j + 2) % 3];
                 let w_prev = 0.5 * cot[3 * f + (j + 1) % 3];
@@ -219,7 +219,7 @@ pub(crate) fn valance(ctx: &Context) -> Computed {
         nb.clear();
         if volume {
             for s in csr.of(v) {
-                let (el, j) = (s.corner as usize / g.kv, s.corner as usize % g.kv);
+                let (el, j) = s.split(g.kv);
                 let voxel = g.voxel(el);
                 for &(a, b) in local {
                     if a == j {
@@ -256,8 +256,8 @@ pub(crate) fn dihedral_angle(ctx: &Context, name: &str) -> Result<Computed, Algo
         rows(ctx.g.nv, 1, |v, out| {
             let mut m: f64 = 0.0;
             for s in csr.of(v) {
-                let (f, j) = (s.corner as usize / k, s.corner as usize % k);
-                for a in [ed[s.corner as usize], ed[f * k + (j + k - 1) % k]] {
+                let (f, j) = s.split(k);
+                for a in [ed[s.corner as usize], ed[f * k + pred(j, k)]] {
                     if a.is_nan() {
                         out[0] = f64::NAN;
                         return true;
@@ -284,7 +284,7 @@ pub(crate) fn volume(ctx: &Context, name: &str) -> Result<Computed, AlgoError> {
             out[0] = csr
                 .of(v)
                 .iter()
-                .map(|s| vol[s.corner as usize / kv] / kv as f64)
+                .map(|s| vol[s.element(kv)] / kv as f64)
                 .sum();
             false
         }),
