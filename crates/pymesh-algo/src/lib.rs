@@ -5,6 +5,7 @@
 //! `Default`) and returns a typed error on bad parameters; nothing here prints.
 
 pub mod attributes;
+pub mod carry;
 pub mod generate;
 pub mod highlight;
 pub mod meshstat;
