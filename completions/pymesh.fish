@@ -35,6 +35,14 @@ complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "check" -d 'Check mesh
 complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "convert" -d 'Convert between formats, keeping attributes where the output format can hold them'
 complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "attribute" -d 'Add, convert, import, rename and remove attributes; --list the predefined ones'
 complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "highlight" -d 'Mark what is wrong with a mesh as per-element attributes (PyMesh\'s highlight_*.py)'
+complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "remove-isolated-vertices" -d 'Remove vertices no face or voxel uses'
+complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "remove-duplicated-vertices" -d 'Merge vertices at the same place (or within --tol), keeping the most important'
+complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "remove-duplicated-faces" -d 'Remove duplicated faces by PyMesh\'s dominant-orientation rule (or fins only)'
+complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "separate" -d 'Split a mesh into its connected components (one file each, or --highlight)'
+complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "merge" -d 'Concatenate meshes, recording which input each element came from'
+complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "submesh" -d 'Extract listed faces (or voxels) grown by rings of neighbours'
+complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "tet-boundary" -d 'The boundary surface of a tet or hex mesh'
+complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "transform" -d 'Scale, rotate (about the bounding-box centre) and translate'
 complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "completions" -d 'Print a shell completion script (generates completions/)'
 complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "man" -d 'Write man pages into a directory (generates man/)'
 complete -c pymesh -n "__fish_pymesh_needs_command" -f -a "help" -d 'Print this message or the help of the given subcommand(s)'
@@ -280,6 +288,155 @@ complete -c pymesh -n "__fish_pymesh_using_subcommand highlight" -s q -l quiet -
 complete -c pymesh -n "__fish_pymesh_using_subcommand highlight" -s v -l verbose -d 'Print more about what is done (repeatable)'
 complete -c pymesh -n "__fish_pymesh_using_subcommand highlight" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c pymesh -n "__fish_pymesh_using_subcommand highlight" -s V -l version -d 'Print version'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-isolated-vertices" -l input-format -d 'Input format (default: from the extension; for stdin, sniffed from the content)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-isolated-vertices" -s o -l output -d 'Output file, `-` for stdout. Written atomically' -r -F
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-isolated-vertices" -s f -l format -d 'Output format (default: from the output extension; required for stdout)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-isolated-vertices" -l quantization -d 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-isolated-vertices" -l msh-version -d 'Gmsh version for .msh output: 2.2 (PyMesh\'s) or 4.1' -r -f -a "2.2\t''
+4.1\t''"
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-isolated-vertices" -l report -d 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)' -r -F
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-isolated-vertices" -s j -l threads -d 'Worker threads (default: all cores). Output is identical for any value' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-isolated-vertices" -l ascii -d 'Write the text encoding of a format that has a binary one (PLY, STL)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-isolated-vertices" -l float -d 'Write 32-bit floats instead of doubles'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-isolated-vertices" -l pretty -d 'Pretty-print the report'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-isolated-vertices" -l timings -d 'Add timings (seconds) to the report; off by default so reports are reproducible'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-isolated-vertices" -l maps -d 'Also put the index maps (ori_*, index_map, *_sources: one entry per element) in the report; without it the report holds the counts'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-isolated-vertices" -s q -l quiet -d 'Print less (no warnings, no progress, no check summary)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-isolated-vertices" -s v -l verbose -d 'Print more about what is done (repeatable)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-isolated-vertices" -s h -l help -d 'Print help'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-isolated-vertices" -s V -l version -d 'Print version'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-vertices" -l tol -d 'Merge distance (0 = identical coordinates only)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-vertices" -l importance -d 'A vertex attribute of the input: within a group, the vertex with the largest value stays' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-vertices" -l input-format -d 'Input format (default: from the extension; for stdin, sniffed from the content)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-vertices" -s o -l output -d 'Output file, `-` for stdout. Written atomically' -r -F
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-vertices" -s f -l format -d 'Output format (default: from the output extension; required for stdout)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-vertices" -l quantization -d 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-vertices" -l msh-version -d 'Gmsh version for .msh output: 2.2 (PyMesh\'s) or 4.1' -r -f -a "2.2\t''
+4.1\t''"
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-vertices" -l report -d 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)' -r -F
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-vertices" -s j -l threads -d 'Worker threads (default: all cores). Output is identical for any value' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-vertices" -l ascii -d 'Write the text encoding of a format that has a binary one (PLY, STL)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-vertices" -l float -d 'Write 32-bit floats instead of doubles'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-vertices" -l pretty -d 'Pretty-print the report'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-vertices" -l timings -d 'Add timings (seconds) to the report; off by default so reports are reproducible'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-vertices" -l maps -d 'Also put the index maps (ori_*, index_map, *_sources: one entry per element) in the report; without it the report holds the counts'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-vertices" -s q -l quiet -d 'Print less (no warnings, no progress, no check summary)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-vertices" -s v -l verbose -d 'Print more about what is done (repeatable)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-vertices" -s h -l help -d 'Print help'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-vertices" -s V -l version -d 'Print version'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-faces" -l input-format -d 'Input format (default: from the extension; for stdin, sniffed from the content)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-faces" -s o -l output -d 'Output file, `-` for stdout. Written atomically' -r -F
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-faces" -s f -l format -d 'Output format (default: from the output extension; required for stdout)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-faces" -l quantization -d 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-faces" -l msh-version -d 'Gmsh version for .msh output: 2.2 (PyMesh\'s) or 4.1' -r -f -a "2.2\t''
+4.1\t''"
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-faces" -l report -d 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)' -r -F
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-faces" -s j -l threads -d 'Worker threads (default: all cores). Output is identical for any value' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-faces" -l fins-only -d 'Remove only pairs of opposite orientation'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-faces" -l ascii -d 'Write the text encoding of a format that has a binary one (PLY, STL)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-faces" -l float -d 'Write 32-bit floats instead of doubles'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-faces" -l pretty -d 'Pretty-print the report'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-faces" -l timings -d 'Add timings (seconds) to the report; off by default so reports are reproducible'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-faces" -l maps -d 'Also put the index maps (ori_*, index_map, *_sources: one entry per element) in the report; without it the report holds the counts'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-faces" -s q -l quiet -d 'Print less (no warnings, no progress, no check summary)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-faces" -s v -l verbose -d 'Print more about what is done (repeatable)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-faces" -s h -l help -d 'Print help'
+complete -c pymesh -n "__fish_pymesh_using_subcommand remove-duplicated-faces" -s V -l version -d 'Print version'
+complete -c pymesh -n "__fish_pymesh_using_subcommand separate" -s c -l connectivity -d 'What connects elements' -r -f -a "auto\t'face for a surface, voxel for a volume mesh'
+vertex\t'Elements sharing a vertex'
+face\t'Faces sharing an edge'
+voxel\t'Voxels sharing a face'"
+complete -c pymesh -n "__fish_pymesh_using_subcommand separate" -l input-format -d 'Input format (default: from the extension; for stdin, sniffed from the content)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand separate" -s o -l output -d 'Output file, `-` for stdout. Written atomically' -r -F
+complete -c pymesh -n "__fish_pymesh_using_subcommand separate" -s f -l format -d 'Output format (default: from the output extension; required for stdout)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand separate" -l quantization -d 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand separate" -l msh-version -d 'Gmsh version for .msh output: 2.2 (PyMesh\'s) or 4.1' -r -f -a "2.2\t''
+4.1\t''"
+complete -c pymesh -n "__fish_pymesh_using_subcommand separate" -l report -d 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)' -r -F
+complete -c pymesh -n "__fish_pymesh_using_subcommand separate" -s j -l threads -d 'Worker threads (default: all cores). Output is identical for any value' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand separate" -l highlight -d 'One output with a component_index attribute instead of one file per component'
+complete -c pymesh -n "__fish_pymesh_using_subcommand separate" -l ascii -d 'Write the text encoding of a format that has a binary one (PLY, STL)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand separate" -l float -d 'Write 32-bit floats instead of doubles'
+complete -c pymesh -n "__fish_pymesh_using_subcommand separate" -l pretty -d 'Pretty-print the report'
+complete -c pymesh -n "__fish_pymesh_using_subcommand separate" -l timings -d 'Add timings (seconds) to the report; off by default so reports are reproducible'
+complete -c pymesh -n "__fish_pymesh_using_subcommand separate" -l maps -d 'Also put the index maps (ori_*, index_map, *_sources: one entry per element) in the report; without it the report holds the counts'
+complete -c pymesh -n "__fish_pymesh_using_subcommand separate" -s q -l quiet -d 'Print less (no warnings, no progress, no check summary)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand separate" -s v -l verbose -d 'Print more about what is done (repeatable)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand separate" -s h -l help -d 'Print help (see more with \'--help\')'
+complete -c pymesh -n "__fish_pymesh_using_subcommand separate" -s V -l version -d 'Print version'
+complete -c pymesh -n "__fish_pymesh_using_subcommand merge" -l input-format -d 'Input format (default: from the extension; for stdin, sniffed from the content)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand merge" -s o -l output -d 'Output file, `-` for stdout. Written atomically' -r -F
+complete -c pymesh -n "__fish_pymesh_using_subcommand merge" -s f -l format -d 'Output format (default: from the output extension; required for stdout)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand merge" -l quantization -d 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand merge" -l msh-version -d 'Gmsh version for .msh output: 2.2 (PyMesh\'s) or 4.1' -r -f -a "2.2\t''
+4.1\t''"
+complete -c pymesh -n "__fish_pymesh_using_subcommand merge" -l report -d 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)' -r -F
+complete -c pymesh -n "__fish_pymesh_using_subcommand merge" -s j -l threads -d 'Worker threads (default: all cores). Output is identical for any value' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand merge" -l ascii -d 'Write the text encoding of a format that has a binary one (PLY, STL)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand merge" -l float -d 'Write 32-bit floats instead of doubles'
+complete -c pymesh -n "__fish_pymesh_using_subcommand merge" -l pretty -d 'Pretty-print the report'
+complete -c pymesh -n "__fish_pymesh_using_subcommand merge" -l timings -d 'Add timings (seconds) to the report; off by default so reports are reproducible'
+complete -c pymesh -n "__fish_pymesh_using_subcommand merge" -l maps -d 'Also put the source maps in the report'
+complete -c pymesh -n "__fish_pymesh_using_subcommand merge" -s q -l quiet -d 'Print less (no warnings, no progress, no check summary)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand merge" -s v -l verbose -d 'Print more about what is done (repeatable)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand merge" -s h -l help -d 'Print help'
+complete -c pymesh -n "__fish_pymesh_using_subcommand merge" -s V -l version -d 'Print version'
+complete -c pymesh -n "__fish_pymesh_using_subcommand submesh" -l faces -l elements -d 'Elements to keep: comma-separated indices and ranges (a-b, inclusive)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand submesh" -s n -l rings -d 'Rings of neighbours to add' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand submesh" -l input-format -d 'Input format (default: from the extension; for stdin, sniffed from the content)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand submesh" -s o -l output -d 'Output file, `-` for stdout. Written atomically' -r -F
+complete -c pymesh -n "__fish_pymesh_using_subcommand submesh" -s f -l format -d 'Output format (default: from the output extension; required for stdout)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand submesh" -l quantization -d 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand submesh" -l msh-version -d 'Gmsh version for .msh output: 2.2 (PyMesh\'s) or 4.1' -r -f -a "2.2\t''
+4.1\t''"
+complete -c pymesh -n "__fish_pymesh_using_subcommand submesh" -l report -d 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)' -r -F
+complete -c pymesh -n "__fish_pymesh_using_subcommand submesh" -s j -l threads -d 'Worker threads (default: all cores). Output is identical for any value' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand submesh" -l ascii -d 'Write the text encoding of a format that has a binary one (PLY, STL)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand submesh" -l float -d 'Write 32-bit floats instead of doubles'
+complete -c pymesh -n "__fish_pymesh_using_subcommand submesh" -l pretty -d 'Pretty-print the report'
+complete -c pymesh -n "__fish_pymesh_using_subcommand submesh" -l timings -d 'Add timings (seconds) to the report; off by default so reports are reproducible'
+complete -c pymesh -n "__fish_pymesh_using_subcommand submesh" -l maps -d 'Also put the index maps (ori_*, index_map, *_sources: one entry per element) in the report; without it the report holds the counts'
+complete -c pymesh -n "__fish_pymesh_using_subcommand submesh" -s q -l quiet -d 'Print less (no warnings, no progress, no check summary)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand submesh" -s v -l verbose -d 'Print more about what is done (repeatable)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand submesh" -s h -l help -d 'Print help'
+complete -c pymesh -n "__fish_pymesh_using_subcommand submesh" -s V -l version -d 'Print version'
+complete -c pymesh -n "__fish_pymesh_using_subcommand tet-boundary" -l input-format -d 'Input format (default: from the extension; for stdin, sniffed from the content)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand tet-boundary" -s o -l output -d 'Output file, `-` for stdout. Written atomically' -r -F
+complete -c pymesh -n "__fish_pymesh_using_subcommand tet-boundary" -s f -l format -d 'Output format (default: from the output extension; required for stdout)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand tet-boundary" -l quantization -d 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand tet-boundary" -l msh-version -d 'Gmsh version for .msh output: 2.2 (PyMesh\'s) or 4.1' -r -f -a "2.2\t''
+4.1\t''"
+complete -c pymesh -n "__fish_pymesh_using_subcommand tet-boundary" -l report -d 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)' -r -F
+complete -c pymesh -n "__fish_pymesh_using_subcommand tet-boundary" -s j -l threads -d 'Worker threads (default: all cores). Output is identical for any value' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand tet-boundary" -l ascii -d 'Write the text encoding of a format that has a binary one (PLY, STL)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand tet-boundary" -l float -d 'Write 32-bit floats instead of doubles'
+complete -c pymesh -n "__fish_pymesh_using_subcommand tet-boundary" -l pretty -d 'Pretty-print the report'
+complete -c pymesh -n "__fish_pymesh_using_subcommand tet-boundary" -l timings -d 'Add timings (seconds) to the report; off by default so reports are reproducible'
+complete -c pymesh -n "__fish_pymesh_using_subcommand tet-boundary" -l maps -d 'Also put the index maps (ori_*, index_map, *_sources: one entry per element) in the report; without it the report holds the counts'
+complete -c pymesh -n "__fish_pymesh_using_subcommand tet-boundary" -s q -l quiet -d 'Print less (no warnings, no progress, no check summary)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand tet-boundary" -s v -l verbose -d 'Print more about what is done (repeatable)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand tet-boundary" -s h -l help -d 'Print help'
+complete -c pymesh -n "__fish_pymesh_using_subcommand tet-boundary" -s V -l version -d 'Print version'
+complete -c pymesh -n "__fish_pymesh_using_subcommand transform" -l scale -d 'One factor, or one per axis (S or SX,SY[,SZ])' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand transform" -l rotate -d 'AXIS,DEGREES with AXIS x, y, z or three numbers' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand transform" -l translate -d 'Offset (X,Y[,Z])' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand transform" -l input-format -d 'Input format (default: from the extension; for stdin, sniffed from the content)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand transform" -s o -l output -d 'Output file, `-` for stdout. Written atomically' -r -F
+complete -c pymesh -n "__fish_pymesh_using_subcommand transform" -s f -l format -d 'Output format (default: from the output extension; required for stdout)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand transform" -l quantization -d 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand transform" -l msh-version -d 'Gmsh version for .msh output: 2.2 (PyMesh\'s) or 4.1' -r -f -a "2.2\t''
+4.1\t''"
+complete -c pymesh -n "__fish_pymesh_using_subcommand transform" -l report -d 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)' -r -F
+complete -c pymesh -n "__fish_pymesh_using_subcommand transform" -s j -l threads -d 'Worker threads (default: all cores). Output is identical for any value' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand transform" -l ascii -d 'Write the text encoding of a format that has a binary one (PLY, STL)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand transform" -l float -d 'Write 32-bit floats instead of doubles'
+complete -c pymesh -n "__fish_pymesh_using_subcommand transform" -l pretty -d 'Pretty-print the report'
+complete -c pymesh -n "__fish_pymesh_using_subcommand transform" -l timings -d 'Add timings (seconds) to the report; off by default so reports are reproducible'
+complete -c pymesh -n "__fish_pymesh_using_subcommand transform" -l maps -d 'Also put the index maps (ori_*, index_map, *_sources: one entry per element) in the report; without it the report holds the counts'
+complete -c pymesh -n "__fish_pymesh_using_subcommand transform" -s q -l quiet -d 'Print less (no warnings, no progress, no check summary)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand transform" -s v -l verbose -d 'Print more about what is done (repeatable)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand transform" -s h -l help -d 'Print help'
+complete -c pymesh -n "__fish_pymesh_using_subcommand transform" -s V -l version -d 'Print version'
 complete -c pymesh -n "__fish_pymesh_using_subcommand completions" -s j -l threads -d 'Worker threads (default: all cores). Output is identical for any value' -r
 complete -c pymesh -n "__fish_pymesh_using_subcommand completions" -s q -l quiet -d 'Print less (no warnings, no progress, no check summary)'
 complete -c pymesh -n "__fish_pymesh_using_subcommand completions" -s v -l verbose -d 'Print more about what is done (repeatable)'
@@ -290,15 +447,23 @@ complete -c pymesh -n "__fish_pymesh_using_subcommand man" -s q -l quiet -d 'Pri
 complete -c pymesh -n "__fish_pymesh_using_subcommand man" -s v -l verbose -d 'Print more about what is done (repeatable)'
 complete -c pymesh -n "__fish_pymesh_using_subcommand man" -s h -l help -d 'Print help'
 complete -c pymesh -n "__fish_pymesh_using_subcommand man" -s V -l version -d 'Print version'
-complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight completions man help" -f -a "generate" -d 'Generate a procedural mesh (box, icosphere, cylinder, tube, tetrahedron, dodecahedron)'
-complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight completions man help" -f -a "info" -d 'Print PyMesh\'s meshstat report of each mesh as JSON'
-complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight completions man help" -f -a "check" -d 'Check mesh properties; exit 0 when all hold, 1 when one fails'
-complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight completions man help" -f -a "convert" -d 'Convert between formats, keeping attributes where the output format can hold them'
-complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight completions man help" -f -a "attribute" -d 'Add, convert, import, rename and remove attributes; --list the predefined ones'
-complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight completions man help" -f -a "highlight" -d 'Mark what is wrong with a mesh as per-element attributes (PyMesh\'s highlight_*.py)'
-complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight completions man help" -f -a "completions" -d 'Print a shell completion script (generates completions/)'
-complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight completions man help" -f -a "man" -d 'Write man pages into a directory (generates man/)'
-complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight completions man help" -f -a "help" -d 'Print this message or the help of the given subcommand(s)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform completions man help" -f -a "generate" -d 'Generate a procedural mesh (box, icosphere, cylinder, tube, tetrahedron, dodecahedron)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform completions man help" -f -a "info" -d 'Print PyMesh\'s meshstat report of each mesh as JSON'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform completions man help" -f -a "check" -d 'Check mesh properties; exit 0 when all hold, 1 when one fails'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform completions man help" -f -a "convert" -d 'Convert between formats, keeping attributes where the output format can hold them'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform completions man help" -f -a "attribute" -d 'Add, convert, import, rename and remove attributes; --list the predefined ones'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform completions man help" -f -a "highlight" -d 'Mark what is wrong with a mesh as per-element attributes (PyMesh\'s highlight_*.py)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform completions man help" -f -a "remove-isolated-vertices" -d 'Remove vertices no face or voxel uses'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform completions man help" -f -a "remove-duplicated-vertices" -d 'Merge vertices at the same place (or within --tol), keeping the most important'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform completions man help" -f -a "remove-duplicated-faces" -d 'Remove duplicated faces by PyMesh\'s dominant-orientation rule (or fins only)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform completions man help" -f -a "separate" -d 'Split a mesh into its connected components (one file each, or --highlight)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform completions man help" -f -a "merge" -d 'Concatenate meshes, recording which input each element came from'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform completions man help" -f -a "submesh" -d 'Extract listed faces (or voxels) grown by rings of neighbours'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform completions man help" -f -a "tet-boundary" -d 'The boundary surface of a tet or hex mesh'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform completions man help" -f -a "transform" -d 'Scale, rotate (about the bounding-box centre) and translate'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform completions man help" -f -a "completions" -d 'Print a shell completion script (generates completions/)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform completions man help" -f -a "man" -d 'Write man pages into a directory (generates man/)'
+complete -c pymesh -n "__fish_pymesh_using_subcommand help; and not __fish_seen_subcommand_from generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform completions man help" -f -a "help" -d 'Print this message or the help of the given subcommand(s)'
 complete -c pymesh -n "__fish_pymesh_using_subcommand help; and __fish_seen_subcommand_from generate" -f -a "box" -d 'Axis-aligned box of cells, split into triangles/tets (or quads/hexes); adds `cell_index`'
 complete -c pymesh -n "__fish_pymesh_using_subcommand help; and __fish_seen_subcommand_from generate" -f -a "icosphere" -d 'Icosphere: a subdivided icosahedron projected to the sphere (10·4^r+2 vertices)'
 complete -c pymesh -n "__fish_pymesh_using_subcommand help; and __fish_seen_subcommand_from generate" -f -a "cylinder" -d 'Cylinder, or conical frustum, from p0 to p1'

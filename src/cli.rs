@@ -5,6 +5,8 @@ use std::process::ExitCode;
 
 use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum};
 
+use crate::cli_cleanup as cc;
+
 const ABOUT: &str = "PyMesh's geometry-processing toolkit in one binary: mesh files in and out, \
 a JSON report per command.";
 
@@ -68,6 +70,30 @@ pub enum Command {
     /// Mark what is wrong with a mesh as per-element attributes (PyMesh's highlight_*.py).
     #[command(after_help = HIGHLIGHT_AFTER)]
     Highlight(HighlightArgs),
+    /// Remove vertices no face or voxel uses.
+    #[command(after_help = cc::REMOVE_ISOLATED_AFTER)]
+    RemoveIsolatedVertices(cc::RemoveIsolatedArgs),
+    /// Merge vertices at the same place (or within --tol), keeping the most important.
+    #[command(after_help = cc::REMOVE_DUPLICATED_VERTICES_AFTER)]
+    RemoveDuplicatedVertices(cc::RemoveDuplicatedVerticesArgs),
+    /// Remove duplicated faces by PyMesh's dominant-orientation rule (or fins only).
+    #[command(after_help = cc::REMOVE_DUPLICATED_FACES_AFTER)]
+    RemoveDuplicatedFaces(cc::RemoveDuplicatedFacesArgs),
+    /// Split a mesh into its connected components (one file each, or --highlight).
+    #[command(after_help = cc::SEPARATE_AFTER)]
+    Separate(cc::SeparateArgs),
+    /// Concatenate meshes, recording which input each element came from.
+    #[command(after_help = cc::MERGE_AFTER)]
+    Merge(cc::MergeArgs),
+    /// Extract listed faces (or voxels) grown by rings of neighbours.
+    #[command(after_help = cc::SUBMESH_AFTER)]
+    Submesh(cc::SubmeshArgs),
+    /// The boundary surface of a tet or hex mesh.
+    #[command(after_help = cc::TET_BOUNDARY_AFTER)]
+    TetBoundary(cc::TetBoundaryArgs),
+    /// Scale, rotate (about the bounding-box centre) and translate.
+    #[command(after_help = cc::TRANSFORM_AFTER)]
+    Transform(cc::TransformArgs),
     /// Print a shell completion script (generates completions/).
     #[command(hide = true)]
     Completions(CompletionsArgs),

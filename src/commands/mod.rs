@@ -2,6 +2,7 @@
 
 mod attribute;
 mod check;
+mod cleanup;
 mod convert;
 mod generate;
 mod generated;
@@ -30,6 +31,14 @@ pub fn run(cli: Cli) -> Result<Status> {
         Command::Convert(args) => convert::run(g, args),
         Command::Attribute(args) => attribute::run(g, args),
         Command::Highlight(args) => highlight::run(g, args),
+        Command::RemoveIsolatedVertices(args) => cleanup::remove_isolated(g, args),
+        Command::RemoveDuplicatedVertices(args) => cleanup::remove_duplicated_vertices(g, args),
+        Command::RemoveDuplicatedFaces(args) => cleanup::remove_duplicated_faces(g, args),
+        Command::Separate(args) => cleanup::separate(g, args),
+        Command::Merge(args) => cleanup::merge(g, args),
+        Command::Submesh(args) => cleanup::submesh(g, args),
+        Command::TetBoundary(args) => cleanup::tet_boundary(g, args),
+        Command::Transform(args) => cleanup::transform(g, args),
         Command::Completions(args) => generated::completions(args),
         Command::Man(args) => generated::man(args),
     }

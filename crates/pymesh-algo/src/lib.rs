@@ -6,6 +6,7 @@
 
 pub mod attributes;
 pub mod carry;
+pub mod cleanup;
 pub mod generate;
 pub mod highlight;
 pub mod meshstat;

@@ -1,0 +1,49 @@
+//! PyMesh's local cleanup operations (anchor §8.2), one module each. Every
+//! operation returns the new mesh and the info PyMesh returns (index maps named
+//! as PyMesh names them), and carries the input's attributes to the output
+//! wherever the operation defines where each element came from.
+
+pub mod duplicated_faces;
+pub mod duplicated_vertices;
+pub mod isolated;
+pub mod merge;
+pub mod separate;
+pub mod submesh;
+pub mod transform;
+
+pub use duplicated_faces::remove_duplicated_faces;
+pub use duplicated_vertices::{remove_duplicated_vertices, remove_duplicated_vertices_raw};
+pub use isolated::{remove_isolated_vertices, remove_isolated_vertices_raw, tet_boundary};
+pub use merge::merge_meshes;
+pub use separate::{Connectivity, separate_mesh};
+pub use submesh::submesh;
+pub use transform::{rigid_transform, scale_mesh};
+
+use pymesh_core::Mesh;
+
+/// An empty mesh with the same dimension and element arities as `mesh`.
+pub(crate) fn like(mesh: &Mesh) -> Mesh {
+    Mesh {
+        vertex_per_face: mesh.vertex_per_face,
+        vertex_per_voxel: mesh.vertex_per_voxel,
+        ..Mesh::empty(mesh.dim)
+    }
+}
+
+/// The mesh built from raw arrays (#V × dim vertices, #F × k faces), checked.
+pub(crate) fn from_raw(
+    dim: usize,
+    vertices: &[f64],
+    faces: &[u32],
+    vertex_per_face: usize,
+) -> Result<Mesh, crate::AlgoError> {
+    let mesh = Mesh {
+        vertices: vertices.to_vec(),
+        faces: faces.to_vec(),
+        vertex_per_face,
+        ..Mesh::empty(dim)
+    };
+    mesh.validate()
+        .map_err(|e| crate::AlgoError::InvalidMesh(e.to_string()))?;
+    Ok(mesh)
+}

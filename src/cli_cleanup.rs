@@ -1,0 +1,228 @@
+//! Arguments of the cleanup and element-conversion commands (PyMesh's
+//! meshutils, anchor §8.2); options are named after PyMesh's parameters.
+
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+
+use crate::cli::{InputFormat, OutputArgs};
+
+/// One mesh in, one mesh out.
+#[derive(Debug, Args)]
+pub struct MeshIo {
+    /// Input mesh (`-` = stdin).
+    #[arg(value_name = "MESH")]
+    pub input: PathBuf,
+    /// Input format override.
+    #[command(flatten)]
+    pub format: InputFormat,
+    /// Output.
+    #[command(flatten)]
+    pub out: OutputArgs,
+    /// Also put the index maps (ori_*, index_map, *_sources: one entry per element) in the
+    /// report; without it the report holds the counts.
+    #[arg(long)]
+    pub maps: bool,
+}
+
+pub const REMOVE_ISOLATED_AFTER: &str = "\
+Drops the vertices no face or voxel uses; the others keep their order. Report:
+num_vertex_removed (and ori_vertex_index with --maps).
+
+Examples:
+  pymesh remove-isolated-vertices scan.obj -o clean.obj
+  pymesh remove-isolated-vertices scan.ply -o clean.ply --report - --maps";
+
+/// Options of `remove-isolated-vertices`.
+#[derive(Debug, Args)]
+pub struct RemoveIsolatedArgs {
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}
+
+pub const REMOVE_DUPLICATED_VERTICES_AFTER: &str = "\
+--tol 0 merges vertices with identical coordinates; --tol > 0 merges greedily within that
+Euclidean distance (vertices visited by decreasing --importance, then index; each vertex not
+yet merged absorbs the unmerged ones within tol), so afterwards no two vertices are within tol.
+Faces are renumbered and may become degenerate (PyMesh does the same; follow with
+remove-degenerated-triangles or remove-duplicated-faces). Report: num_vertex_merged (and
+index_map with --maps).
+
+Examples:
+  pymesh remove-duplicated-vertices soup.stl -o welded.ply
+  pymesh remove-duplicated-vertices scan.ply -o merged.ply --tol 1e-4
+  pymesh remove-duplicated-vertices scan.ply -o merged.ply --tol 0.01 --importance vertex_weight";
+
+/// Options of `remove-duplicated-vertices`.
+#[derive(Debug, Args)]
+pub struct RemoveDuplicatedVerticesArgs {
+    /// Merge distance (0 = identical coordinates only).
+    #[arg(long, default_value_t = 1e-12, value_name = "TOL")]
+    pub tol: f64,
+    /// A vertex attribute of the input: within a group, the vertex with the largest value stays.
+    #[arg(long, value_name = "ATTR")]
+    pub importance: Option<String>,
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}
+
+pub const REMOVE_DUPLICATED_FACES_AFTER: &str = "\
+Faces over the same polygon (same vertices in the same cyclic order, either direction) are
+resolved by orientation: one face of the dominant orientation stays, none when they cancel
+(a fin [0,1,2]+[2,1,0] vanishes; three copies 2:1 leave one). --fins-only removes only
+opposite pairs and keeps same-orientation copies. Report: num_face_removed (and
+ori_face_index with --maps).
+
+Examples:
+  pymesh remove-duplicated-faces soup.obj -o clean.obj
+  pymesh remove-duplicated-faces arrangement.ply -o out.ply --fins-only";
+
+/// Options of `remove-duplicated-faces`.
+#[derive(Debug, Args)]
+pub struct RemoveDuplicatedFacesArgs {
+    /// Remove only pairs of opposite orientation.
+    #[arg(long)]
+    pub fins_only: bool,
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}
+
+/// How elements connect, as given on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ConnectivityArg {
+    /// face for a surface, voxel for a volume mesh.
+    Auto,
+    /// Elements sharing a vertex.
+    Vertex,
+    /// Faces sharing an edge.
+    Face,
+    /// Voxels sharing a face.
+    Voxel,
+}
+
+pub const SEPARATE_AFTER: &str = "\
+Writes one file per connected component, named after the output: -o part.ply gives
+part_cc0.ply, part_cc1.ply, ... (PyMesh's separate.py), each with the attributes
+ori_vertex_index and ori_elem_index; components are numbered by their first element.
+--highlight writes one file instead, with the per-element attribute component_index.
+Report: num_components, and each component's counts (and maps with --maps).
+
+Examples:
+  pymesh separate parts.obj -o part.ply
+  pymesh separate bowtie.obj -o cc.obj --connectivity vertex
+  pymesh separate parts.obj -o parts.ply --highlight";
+
+/// Options of `separate`.
+#[derive(Debug, Args)]
+pub struct SeparateArgs {
+    /// What connects elements.
+    #[arg(long, short = 'c', value_enum, default_value = "auto")]
+    pub connectivity: ConnectivityArg,
+    /// One output with a component_index attribute instead of one file per component.
+    #[arg(long)]
+    pub highlight: bool,
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}
+
+pub const MERGE_AFTER: &str = "\
+Concatenates the meshes in order (PyMesh's merge_meshes): vertices, faces and voxels, with
+the attributes vertex_sources, face_sources and voxel_sources (the input each element came
+from, 0-based). Attributes present in every input with the same element and width are
+concatenated; others are dropped with a warning. All inputs must have the same dimension
+and element kinds. Nothing is welded (use remove-duplicated-vertices).
+
+Examples:
+  pymesh merge a.obj b.obj c.obj -o all.ply
+  pymesh merge left.msh right.msh -o both.msh --report -";
+
+/// Options of `merge`.
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// Input meshes (`-` = stdin, once).
+    #[arg(value_name = "MESH", required = true, num_args = 1..)]
+    pub inputs: Vec<PathBuf>,
+    /// Input format override (for every input).
+    #[command(flatten)]
+    pub format: InputFormat,
+    /// Output.
+    #[command(flatten)]
+    pub out: OutputArgs,
+    /// Also put the source maps in the report.
+    #[arg(long)]
+    pub maps: bool,
+}
+
+pub const SUBMESH_AFTER: &str = "\
+Keeps the listed elements (faces of a surface, voxels of a volume mesh; 0-based) and
+--rings rings of neighbours around them (ring r: elements sharing a vertex with rings < r),
+with the vertices they use. The output has ori_face_index (or ori_voxel_index) and ring.
+LIST is comma-separated indices and ranges: 0,5,10-20.
+
+Examples:
+  pymesh submesh bunny.obj -o patch.ply --faces 100 --rings 3
+  pymesh submesh brain.1.node -o few.msh --faces 0-9";
+
+/// Options of `submesh`.
+#[derive(Debug, Args)]
+pub struct SubmeshArgs {
+    /// Elements to keep: comma-separated indices and ranges (a-b, inclusive).
+    #[arg(long, visible_alias = "elements", value_name = "LIST", required = true)]
+    pub faces: String,
+    /// Rings of neighbours to add.
+    #[arg(long, short = 'n', default_value_t = 0, value_name = "N")]
+    pub rings: usize,
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}
+
+pub const TET_BOUNDARY_AFTER: &str = "\
+The boundary surface of a tet (or hex) mesh: faces used by one voxel, oriented outward,
+without the voxels and without interior vertices (PyMesh's tet_boundary.py). Vertex
+attributes follow their vertices.
+
+Examples:
+  pymesh tet-boundary brain.1.node -o brain_surface.obj";
+
+/// Options of `tet-boundary`.
+#[derive(Debug, Args)]
+pub struct TetBoundaryArgs {
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}
+
+pub const TRANSFORM_AFTER: &str = "\
+Applied in this order: --scale about the origin (PyMesh's scale_mesh.py; a negative factor
+mirrors, and faces are re-oriented so the surface keeps facing out), then --rotate about the
+bounding-box centre (rigid_transform.py; AXIS is x, y, z or three numbers, then degrees),
+then --translate. Vector attributes (normals) are not transformed; recompute them.
+
+Examples:
+  pymesh transform part.obj -o big.obj --scale 2
+  pymesh transform part.obj -o squashed.obj --scale 1,1,0.5
+  pymesh transform part.obj -o turned.obj --rotate z,90 --translate 10,0,0
+  pymesh transform part.obj -o tilted.obj --rotate 1,1,0,45";
+
+/// Options of `transform`.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct TransformArgs {
+    /// One factor, or one per axis (S or SX,SY[,SZ]).
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    pub scale: Option<String>,
+    /// AXIS,DEGREES with AXIS x, y, z or three numbers.
+    #[arg(long, value_name = "AXIS,DEG", allow_hyphen_values = true)]
+    pub rotate: Option<String>,
+    /// Offset (X,Y[,Z]).
+    #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
+    pub translate: Option<String>,
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}

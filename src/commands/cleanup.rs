@@ -1,0 +1,449 @@
+//! The cleanup commands (PyMesh's meshutils): one mesh in, one mesh out, and the
+//! operation's info in the report. `separate` and `merge`, which have several
+//! outputs or inputs, are here too.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{Result, anyhow, bail};
+use pymesh_algo::cleanup::{self, Connectivity};
+use pymesh_core::{Attribute, Domain, Mesh};
+use pymesh_io::Data;
+use serde_json::{Map, Value, json};
+
+use crate::Status;
+use crate::cli::{Global, InputFormat, OutputArgs};
+use crate::cli_cleanup::*;
+use crate::io_plan::{LoadedData, OutputPlan, kind_name, read_data};
+use crate::report::{envelope, output_entry, read_entry, write_report};
+
+/// What an operation gives back: the mesh, its info (counts) and its index maps
+/// (only reported with --maps).
+pub(crate) struct Outcome {
+    pub mesh: Mesh,
+    pub info: Map<String, Value>,
+    pub maps: Map<String, Value>,
+}
+
+/// Reads a mesh (refusing files that hold something else).
+pub(crate) fn read_mesh(input: &Path, format: &InputFormat) -> Result<(Mesh, LoadedData)> {
+    let mut loaded = read_data(input, format.input_format.as_deref())?;
+    let data = std::mem::replace(&mut loaded.data, Data::Mesh(Mesh::empty(3)));
+    match data {
+        Data::Mesh(m) => Ok((m, loaded)),
+        _ => bail!(
+            "{}: a {} file holds a {}, not a mesh",
+            loaded.path,
+            loaded.format,
+            kind_name(loaded.format.kind())
+        ),
+    }
+}
+
+/// The output plan, checked before anything is computed: a mesh format, and no
+/// report on stdout when the mesh goes there.
+pub(crate) fn plan_for(out: &OutputArgs, default: pymesh_io::Format) -> Result<OutputPlan> {
+    let plan = OutputPlan::new(out, Some(default))?;
+    anyhow::ensure!(
+        plan.format.kind() == pymesh_io::Kind::Mesh,
+        "cannot write a mesh as {}",
+        plan.format
+    );
+    anyhow::ensure!(
+        !(plan.is_stdout() && out.report.as_deref().is_some_and(|r| r.as_os_str() == "-")),
+        "--report - needs the mesh to go to a file (-o PATH)"
+    );
+    Ok(plan)
+}
+
+/// Drops what the output format cannot hold (warning), writes the mesh.
+pub(crate) fn fit_and_write(g: &Global, plan: &OutputPlan, mesh: &mut Mesh) -> Result<Vec<String>> {
+    let dropped = plan.fit(mesh);
+    if !dropped.is_empty() && !g.quiet {
+        eprintln!(
+            "pymesh: warning: {} cannot hold {}; dropped",
+            plan.format.name().to_uppercase(),
+            dropped.join(", ")
+        );
+    }
+    plan.write(mesh)?;
+    Ok(dropped)
+}
+
+/// The counts every mesh-writing report holds.
+pub(crate) fn counts(mesh: &Mesh, fields: &mut Map<String, Value>) {
+    fields.insert("num_vertices".into(), json!(mesh.num_vertices()));
+    fields.insert("num_faces".into(), json!(mesh.num_faces()));
+    fields.insert("num_voxels".into(), json!(mesh.num_voxels()));
+}
+
+/// Reads `io.input`, applies `op`, writes the result and the report.
+pub(crate) fn run_op(
+    g: &Global,
+    command: &str,
+    io: &MeshIo,
+    op: impl FnOnce(&Mesh) -> Result<Outcome>,
+) -> Result<Status> {
+    let start = Instant::now();
+    let (mesh, loaded) = read_mesh(&io.input, &io.format)?;
+    let plan = plan_for(&io.out, loaded.format)?;
+    let read_time = start.elapsed().as_secs_f64();
+    let mut outcome = op(&mesh).map_err(|e| anyhow!("{command}: {e:#}"))?;
+    drop(mesh);
+    let compute_time = start.elapsed().as_secs_f64() - read_time;
+    let dropped = fit_and_write(g, &plan, &mut outcome.mesh)?;
+    let write_time = start.elapsed().as_secs_f64() - read_time - compute_time;
+    if let Some(path) = &io.out.report {
+        let mut fields = outcome.info;
+        counts(&outcome.mesh, &mut fields);
+        fields.insert("dropped".into(), json!(dropped));
+        if io.maps {
+            fields.extend(outcome.maps);
+        }
+        if io.out.timings {
+            fields.insert(
+                "timings".into(),
+                json!({"read": read_time, "compute": compute_time, "write": write_time,
+                       "total": start.elapsed().as_secs_f64()}),
+            );
+        }
+        let inputs = vec![read_entry(&loaded.info, &loaded.path)];
+        let report = envelope(command, inputs, Some(output_entry(&plan)), fields);
+        write_report(path, report, io.out.pretty)?;
+    }
+    Ok(Status::Success)
+}
+
+fn info(pairs: &[(&str, Value)]) -> Map<String, Value> {
+    pairs
+        .iter()
+        .map(|(k, v)| (k.to_string(), v.clone()))
+        .collect()
+}
+
+/// Comma-separated numbers (`what` names the option in errors).
+pub(crate) fn numbers(text: &str, what: &str) -> Result<Vec<f64>> {
+    text.split(',')
+        .map(|t| {
+            let t = t.trim();
+            t.parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| anyhow!("{what}: '{t}' is not a finite number"))
+        })
+        .collect()
+}
+
+/// `0,5,10-20` → indices (ranges inclusive), in the order given.
+pub(crate) fn index_list(text: &str, what: &str) -> Result<Vec<u32>> {
+    let mut out = Vec::new();
+    for part in text.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+        let parse = |t: &str| -> Result<u32> {
+            t.trim()
+                .parse::<u32>()
+                .map_err(|_| anyhow!("{what}: '{t}' is not an index (0-based, below 2^32)"))
+        };
+        match part.split_once('-') {
+            Some((a, b)) => {
+                let (a, b) = (parse(a)?, parse(b)?);
+                anyhow::ensure!(a <= b, "{what}: range {part} runs backwards");
+                anyhow::ensure!(
+                    (b - a) as usize + out.len() <= 1 << 28,
+                    "{what}: more than 2^28 indices"
+                );
+                out.extend(a..=b);
+            }
+            None => out.push(parse(part)?),
+        }
+    }
+    anyhow::ensure!(!out.is_empty(), "{what}: give at least one index");
+    Ok(out)
+}
+
+pub fn remove_isolated(g: &Global, a: RemoveIsolatedArgs) -> Result<Status> {
+    run_op(g, "remove-isolated-vertices", &a.io, |m| {
+        let (mesh, i) = cleanup::remove_isolated_vertices(m);
+        Ok(Outcome {
+            mesh,
+            info: info(&[("num_vertex_removed", json!(i.num_vertex_removed))]),
+            maps: info(&[("ori_vertex_index", json!(i.ori_vertex_index))]),
+        })
+    })
+}
+
+pub fn remove_duplicated_vertices(g: &Global, a: RemoveDuplicatedVerticesArgs) -> Result<Status> {
+    let (tol, importance) = (a.tol, a.importance.clone());
+    run_op(g, "remove-duplicated-vertices", &a.io, |m| {
+        let imp = match &importance {
+            Some(name) => {
+                let attr = m
+                    .attribute(name)
+                    .ok_or_else(|| anyhow!("--importance: the mesh has no attribute '{name}'"))?;
+                anyhow::ensure!(
+                    attr.domain == Domain::Vertex && attr.width == 1,
+                    "--importance: '{name}' must be a vertex scalar (it is {} x {})",
+                    attr.domain.name(),
+                    attr.width
+                );
+                Some(attr.values.as_slice())
+            }
+            None => None,
+        };
+        let (mesh, i) = cleanup::remove_duplicated_vertices(m, tol, imp)?;
+        Ok(Outcome {
+            mesh,
+            info: info(&[("num_vertex_merged", json!(i.num_vertex_merged))]),
+            maps: info(&[("index_map", json!(i.index_map))]),
+        })
+    })
+}
+
+pub fn remove_duplicated_faces(g: &Global, a: RemoveDuplicatedFacesArgs) -> Result<Status> {
+    let fins_only = a.fins_only;
+    run_op(g, "remove-duplicated-faces", &a.io, |m| {
+        let (mesh, i) = cleanup::remove_duplicated_faces(m, fins_only);
+        Ok(Outcome {
+            info: info(&[("num_face_removed", json!(m.num_faces() - mesh.num_faces()))]),
+            mesh,
+            maps: info(&[("ori_face_index", json!(i.ori_face_index))]),
+        })
+    })
+}
+
+pub fn submesh(g: &Global, a: SubmeshArgs) -> Result<Status> {
+    let chosen = index_list(&a.faces, "--faces")?;
+    let rings = a.rings;
+    run_op(g, "submesh", &a.io, |m| {
+        let (mesh, i) = cleanup::submesh(m, &chosen, rings)?;
+        let key = if i.domain == Domain::Voxel {
+            "ori_voxel_index"
+        } else {
+            "ori_face_index"
+        };
+        Ok(Outcome {
+            mesh,
+            info: info(&[
+                (
+                    "num_selected",
+                    json!(i.ring.iter().filter(|&&r| r == 0).count()),
+                ),
+                ("rings", json!(rings)),
+            ]),
+            maps: info(&[(key, json!(i.ori_elem_index)), ("ring", json!(i.ring))]),
+        })
+    })
+}
+
+pub fn tet_boundary(g: &Global, a: TetBoundaryArgs) -> Result<Status> {
+    run_op(g, "tet-boundary", &a.io, |m| {
+        let (mesh, i) = cleanup::tet_boundary(m)?;
+        Ok(Outcome {
+            mesh,
+            info: info(&[("num_vertex_removed", json!(i.num_vertex_removed))]),
+            maps: info(&[("ori_vertex_index", json!(i.ori_vertex_index))]),
+        })
+    })
+}
+
+/// `x`, `y`, `z` or three numbers, then degrees.
+fn rotation(text: &str) -> Result<([f64; 3], f64)> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    let (axis, deg) = match parts.as_slice() {
+        [axis, deg] => {
+            let a = match axis.to_ascii_lowercase().as_str() {
+                "x" => [1.0, 0.0, 0.0],
+                "y" => [0.0, 1.0, 0.0],
+                "z" => [0.0, 0.0, 1.0],
+                other => bail!("--rotate: axis '{other}' is not x, y, z or three numbers"),
+            };
+            (a, *deg)
+        }
+        [x, y, z, deg] => {
+            let v = numbers(&format!("{x},{y},{z}"), "--rotate")?;
+            ([v[0], v[1], v[2]], *deg)
+        }
+        _ => bail!("--rotate: give AXIS,DEGREES (AXIS x, y, z or three numbers)"),
+    };
+    let deg = numbers(deg, "--rotate")?[0];
+    Ok((axis, deg))
+}
+
+pub fn transform(g: &Global, a: TransformArgs) -> Result<Status> {
+    anyhow::ensure!(
+        a.scale.is_some() || a.rotate.is_some() || a.translate.is_some(),
+        "nothing to do: give --scale, --rotate or --translate"
+    );
+    let scale = a
+        .scale
+        .as_deref()
+        .map(|s| numbers(s, "--scale"))
+        .transpose()?;
+    let rotate = a.rotate.as_deref().map(rotation).transpose()?;
+    let translate = a
+        .translate
+        .as_deref()
+        .map(|s| numbers(s, "--translate"))
+        .transpose()?;
+    run_op(g, "transform", &a.io, |m| {
+        let d = m.dim;
+        let mut mesh = m.clone();
+        let mut fields = Map::new();
+        if let Some(s) = &scale {
+            let factors = if s.len() == 1 {
+                vec![s[0]; d]
+            } else {
+                s.clone()
+            };
+            mesh = cleanup::scale_mesh(&mesh, &factors)?;
+            fields.insert("scale".into(), json!(factors));
+        }
+        let offset = translate.clone().unwrap_or_else(|| vec![0.0; d]);
+        anyhow::ensure!(
+            offset.len() == d,
+            "--translate: give {d} numbers for a {d}D mesh, not {}",
+            offset.len()
+        );
+        let (axis, deg) = rotate.unwrap_or(([0.0, 0.0, 1.0], 0.0));
+        mesh = cleanup::rigid_transform(&mesh, axis, deg, &offset)?;
+        if rotate.is_some() {
+            fields.insert("rotation_axis".into(), json!(axis));
+            fields.insert("rotation_angle".into(), json!(deg));
+        }
+        fields.insert("translate".into(), json!(offset));
+        Ok(Outcome {
+            mesh,
+            info: fields,
+            maps: Map::new(),
+        })
+    })
+}
+
+/// `part.ply` → `part_cc3.ply`.
+fn component_path(out: &Path, i: usize) -> PathBuf {
+    let stem = out
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let name = match out.extension() {
+        Some(e) => format!("{stem}_cc{i}.{}", e.to_string_lossy()),
+        None => format!("{stem}_cc{i}"),
+    };
+    out.with_file_name(name)
+}
+
+pub fn separate(g: &Global, a: SeparateArgs) -> Result<Status> {
+    let start = Instant::now();
+    let connectivity = match a.connectivity {
+        ConnectivityArg::Auto => Connectivity::Auto,
+        ConnectivityArg::Vertex => Connectivity::Vertex,
+        ConnectivityArg::Face => Connectivity::Face,
+        ConnectivityArg::Voxel => Connectivity::Voxel,
+    };
+    if a.highlight {
+        return run_op(g, "separate", &a.io, |m| {
+            let (labels, n, domain) =
+                pymesh_algo::cleanup::separate::component_index(m, connectivity)?;
+            let mut mesh = m.clone();
+            mesh.attributes.insert(
+                "component_index".into(),
+                Attribute::new(domain, 1, labels.iter().map(|&l| f64::from(l)).collect()),
+            );
+            Ok(Outcome {
+                mesh,
+                info: info(&[("num_components", json!(n))]),
+                maps: Map::new(),
+            })
+        });
+    }
+    let (mesh, loaded) = read_mesh(&a.io.input, &a.io.format)?;
+    let plan = plan_for(&a.io.out, loaded.format)?;
+    anyhow::ensure!(
+        !plan.is_stdout(),
+        "separate writes one file per component; give -o PATH (or --highlight for one output)"
+    );
+    let parts =
+        cleanup::separate_mesh(&mesh, connectivity).map_err(|e| anyhow!("separate: {e}"))?;
+    drop(mesh);
+    let mut entries = Vec::new();
+    for (i, mut part) in parts.into_iter().enumerate() {
+        let out = OutputArgs {
+            output: component_path(&a.io.out.output, i),
+            ..a.io.out.clone()
+        };
+        let plan_i = OutputPlan::new(&out, Some(loaded.format))?;
+        let dropped = fit_and_write(g, &plan_i, &mut part.mesh)?;
+        let mut e = Map::new();
+        e.insert("path".into(), json!(plan_i.path.display().to_string()));
+        counts(&part.mesh, &mut e);
+        e.insert("dropped".into(), json!(dropped));
+        if a.io.maps {
+            e.insert("ori_vertex_index".into(), json!(part.ori_vertex_index));
+            e.insert("ori_elem_index".into(), json!(part.ori_elem_index));
+        }
+        entries.push(Value::Object(e));
+    }
+    if let Some(path) = &a.io.out.report {
+        let mut fields = Map::new();
+        fields.insert("num_components".into(), json!(entries.len()));
+        fields.insert("components".into(), Value::Array(entries));
+        if a.io.out.timings {
+            fields.insert(
+                "timings".into(),
+                json!({"total": start.elapsed().as_secs_f64()}),
+            );
+        }
+        let inputs = vec![read_entry(&loaded.info, &loaded.path)];
+        let report = envelope("separate", inputs, None, fields);
+        write_report(path, report, a.io.out.pretty)?;
+    }
+    Ok(Status::Success)
+}
+
+pub fn merge(g: &Global, a: MergeArgs) -> Result<Status> {
+    let start = Instant::now();
+    anyhow::ensure!(
+        a.inputs.iter().filter(|p| p.as_os_str() == "-").count() <= 1,
+        "stdin (-) can be read once"
+    );
+    let mut meshes = Vec::new();
+    let mut inputs = Vec::new();
+    let mut first_format = None;
+    for p in &a.inputs {
+        let (m, loaded) = read_mesh(p, &a.format)?;
+        first_format.get_or_insert(loaded.format);
+        inputs.push(read_entry(&loaded.info, &loaded.path));
+        meshes.push(m);
+    }
+    let plan = plan_for(&a.out, first_format.expect("at least one input"))?;
+    let refs: Vec<&Mesh> = meshes.iter().collect();
+    let (mut mesh, i, dropped_attrs) =
+        cleanup::merge_meshes(&refs).map_err(|e| anyhow!("merge: {e}"))?;
+    drop(meshes);
+    if !dropped_attrs.is_empty() && !g.quiet {
+        eprintln!(
+            "pymesh: warning: attributes not in every input (or of different shapes) dropped: {}",
+            dropped_attrs.join(", ")
+        );
+    }
+    let dropped = fit_and_write(g, &plan, &mut mesh)?;
+    if let Some(path) = &a.out.report {
+        let mut fields = Map::new();
+        counts(&mesh, &mut fields);
+        fields.insert("num_inputs".into(), json!(a.inputs.len()));
+        fields.insert("dropped".into(), json!([dropped, dropped_attrs].concat()));
+        if a.maps {
+            fields.insert("vertex_sources".into(), json!(i.vertex_sources));
+            fields.insert("face_sources".into(), json!(i.face_sources));
+            fields.insert("voxel_sources".into(), json!(i.voxel_sources));
+        }
+        if a.out.timings {
+            fields.insert(
+                "timings".into(),
+                json!({"total": start.elapsed().as_secs_f64()}),
+            );
+        }
+        let report = envelope("merge", inputs, Some(output_entry(&plan)), fields);
+        write_report(path, report, a.out.pretty)?;
+    }
+    Ok(Status::Success)
+}
