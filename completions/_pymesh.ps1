@@ -45,6 +45,7 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('submesh', 'submesh', [CompletionResultType]::ParameterValue, 'Extract listed faces (or voxels) grown by rings of neighbours')
             [CompletionResult]::new('tet-boundary', 'tet-boundary', [CompletionResultType]::ParameterValue, 'The boundary surface of a tet or hex mesh')
             [CompletionResult]::new('transform', 'transform', [CompletionResultType]::ParameterValue, 'Scale, rotate (about the bounding-box centre) and translate')
+            [CompletionResult]::new('collapse', 'collapse', [CompletionResultType]::ParameterValue, 'Collapse short edges, shortest first, keeping the surface manifold (and features)')
             [CompletionResult]::new('completions', 'completions', [CompletionResultType]::ParameterValue, 'Print a shell completion script (generates completions/)')
             [CompletionResult]::new('man', 'man', [CompletionResultType]::ParameterValue, 'Write man pages into a directory (generates man/)')
             [CompletionResult]::new('help', 'help', [CompletionResultType]::ParameterValue, 'Print this message or the help of the given subcommand(s)')
@@ -628,6 +629,36 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('--version', '--version', [CompletionResultType]::ParameterName, 'Print version')
             break
         }
+        'pymesh;collapse' {
+            [CompletionResult]::new('--abs-threshold', '--abs-threshold', [CompletionResultType]::ParameterName, 'Absolute length threshold')
+            [CompletionResult]::new('--rel-threshold', '--rel-threshold', [CompletionResultType]::ParameterName, 'Threshold as a multiple of the average edge length')
+            [CompletionResult]::new('--feature-angle', '--feature-angle', [CompletionResultType]::ParameterName, 'Dihedral angle in degrees above which an edge is a feature')
+            [CompletionResult]::new('--input-format', '--input-format', [CompletionResultType]::ParameterName, 'Input format (default: from the extension; for stdin, sniffed from the content)')
+            [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
+            [CompletionResult]::new('--output', '--output', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
+            [CompletionResult]::new('-f', '-f', [CompletionResultType]::ParameterName, 'Output format (default: from the output extension; required for stdout)')
+            [CompletionResult]::new('--format', '--format', [CompletionResultType]::ParameterName, 'Output format (default: from the output extension; required for stdout)')
+            [CompletionResult]::new('--quantization', '--quantization', [CompletionResultType]::ParameterName, 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)')
+            [CompletionResult]::new('--msh-version', '--msh-version', [CompletionResultType]::ParameterName, 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1')
+            [CompletionResult]::new('--report', '--report', [CompletionResultType]::ParameterName, 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)')
+            [CompletionResult]::new('-j', '-j', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
+            [CompletionResult]::new('--threads', '--threads', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
+            [CompletionResult]::new('--preserve-feature', '--preserve-feature', [CompletionResultType]::ParameterName, 'Keep feature edges and corners')
+            [CompletionResult]::new('--ascii', '--ascii', [CompletionResultType]::ParameterName, 'Write the text encoding of a format that has a binary one (PLY, STL)')
+            [CompletionResult]::new('--float', '--float', [CompletionResultType]::ParameterName, 'Write 32-bit floats instead of doubles')
+            [CompletionResult]::new('--pretty', '--pretty', [CompletionResultType]::ParameterName, 'Pretty-print the report')
+            [CompletionResult]::new('--timings', '--timings', [CompletionResultType]::ParameterName, 'Add timings (seconds) to the report; off by default so reports are reproducible')
+            [CompletionResult]::new('--maps', '--maps', [CompletionResultType]::ParameterName, 'Also put the index maps (ori_*, index_map, *_sources: one entry per element) in the report; without it the report holds the counts')
+            [CompletionResult]::new('-q', '-q', [CompletionResultType]::ParameterName, 'Print less (no warnings, no progress, no check summary)')
+            [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Print less (no warnings, no progress, no check summary)')
+            [CompletionResult]::new('-v', '-v', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
+            [CompletionResult]::new('--verbose', '--verbose', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help')
+            [CompletionResult]::new('-V', '-V ', [CompletionResultType]::ParameterName, 'Print version')
+            [CompletionResult]::new('--version', '--version', [CompletionResultType]::ParameterName, 'Print version')
+            break
+        }
         'pymesh;completions' {
             [CompletionResult]::new('-j', '-j', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
             [CompletionResult]::new('--threads', '--threads', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
@@ -669,6 +700,7 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('submesh', 'submesh', [CompletionResultType]::ParameterValue, 'Extract listed faces (or voxels) grown by rings of neighbours')
             [CompletionResult]::new('tet-boundary', 'tet-boundary', [CompletionResultType]::ParameterValue, 'The boundary surface of a tet or hex mesh')
             [CompletionResult]::new('transform', 'transform', [CompletionResultType]::ParameterValue, 'Scale, rotate (about the bounding-box centre) and translate')
+            [CompletionResult]::new('collapse', 'collapse', [CompletionResultType]::ParameterValue, 'Collapse short edges, shortest first, keeping the surface manifold (and features)')
             [CompletionResult]::new('completions', 'completions', [CompletionResultType]::ParameterValue, 'Print a shell completion script (generates completions/)')
             [CompletionResult]::new('man', 'man', [CompletionResultType]::ParameterValue, 'Write man pages into a directory (generates man/)')
             [CompletionResult]::new('help', 'help', [CompletionResultType]::ParameterValue, 'Print this message or the help of the given subcommand(s)')
@@ -738,6 +770,9 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             break
         }
         'pymesh;help;transform' {
+            break
+        }
+        'pymesh;help;collapse' {
             break
         }
         'pymesh;help;completions' {

@@ -22,6 +22,9 @@ _pymesh() {
             pymesh,check)
                 cmd="pymesh__subcmd__check"
                 ;;
+            pymesh,collapse)
+                cmd="pymesh__subcmd__collapse"
+                ;;
             pymesh,completions)
                 cmd="pymesh__subcmd__completions"
                 ;;
@@ -115,6 +118,9 @@ _pymesh() {
             pymesh__subcmd__help,check)
                 cmd="pymesh__subcmd__help__subcmd__check"
                 ;;
+            pymesh__subcmd__help,collapse)
+                cmd="pymesh__subcmd__help__subcmd__collapse"
+                ;;
             pymesh__subcmd__help,completions)
                 cmd="pymesh__subcmd__help__subcmd__completions"
                 ;;
@@ -185,7 +191,7 @@ _pymesh() {
 
     case "${cmd}" in
         pymesh)
-            opts="-q -v -j -h -V --quiet --verbose --threads --help --version generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform completions man help"
+            opts="-q -v -j -h -V --quiet --verbose --threads --help --version generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform collapse completions man help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 1 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -308,6 +314,72 @@ _pymesh() {
             fi
             case "${prev}" in
                 --input-format)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --threads)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -j)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        pymesh__subcmd__collapse)
+            opts="-o -f -q -v -j -h -V --abs-threshold --rel-threshold --preserve-feature --feature-angle --input-format --output --format --ascii --float --quantization --msh-version --report --pretty --timings --maps --quiet --verbose --threads --help --version"
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                --abs-threshold)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --rel-threshold)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --feature-angle)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --input-format)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --output)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -o)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --format)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -f)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --quantization)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --msh-version)
+                    COMPREPLY=($(compgen -W "2.2 4.1" -- "${cur}"))
+                    return 0
+                    ;;
+                --report)
                     COMPREPLY=($(compgen -f "${cur}"))
                     return 0
                     ;;
@@ -933,7 +1005,7 @@ _pymesh() {
             return 0
             ;;
         pymesh__subcmd__help)
-            opts="generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform completions man help"
+            opts="generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform collapse completions man help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -961,6 +1033,20 @@ _pymesh() {
             return 0
             ;;
         pymesh__subcmd__help__subcmd__check)
+            opts=""
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        pymesh__subcmd__help__subcmd__collapse)
             opts=""
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )

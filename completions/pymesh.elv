@@ -42,6 +42,7 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand submesh 'Extract listed faces (or voxels) grown by rings of neighbours'
             cand tet-boundary 'The boundary surface of a tet or hex mesh'
             cand transform 'Scale, rotate (about the bounding-box centre) and translate'
+            cand collapse 'Collapse short edges, shortest first, keeping the surface manifold (and features)'
             cand completions 'Print a shell completion script (generates completions/)'
             cand man 'Write man pages into a directory (generates man/)'
             cand help 'Print this message or the help of the given subcommand(s)'
@@ -596,6 +597,35 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand -V 'Print version'
             cand --version 'Print version'
         }
+        &'pymesh;collapse'= {
+            cand --abs-threshold 'Absolute length threshold'
+            cand --rel-threshold 'Threshold as a multiple of the average edge length'
+            cand --feature-angle 'Dihedral angle in degrees above which an edge is a feature'
+            cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
+            cand -o 'Output file, `-` for stdout. Written atomically'
+            cand --output 'Output file, `-` for stdout. Written atomically'
+            cand -f 'Output format (default: from the output extension; required for stdout)'
+            cand --format 'Output format (default: from the output extension; required for stdout)'
+            cand --quantization 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)'
+            cand --msh-version 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1'
+            cand --report 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)'
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --preserve-feature 'Keep feature edges and corners'
+            cand --ascii 'Write the text encoding of a format that has a binary one (PLY, STL)'
+            cand --float 'Write 32-bit floats instead of doubles'
+            cand --pretty 'Pretty-print the report'
+            cand --timings 'Add timings (seconds) to the report; off by default so reports are reproducible'
+            cand --maps 'Also put the index maps (ori_*, index_map, *_sources: one entry per element) in the report; without it the report holds the counts'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help'
+            cand --help 'Print help'
+            cand -V 'Print version'
+            cand --version 'Print version'
+        }
         &'pymesh;completions'= {
             cand -j 'Worker threads (default: all cores). Output is identical for any value'
             cand --threads 'Worker threads (default: all cores). Output is identical for any value'
@@ -635,6 +665,7 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand submesh 'Extract listed faces (or voxels) grown by rings of neighbours'
             cand tet-boundary 'The boundary surface of a tet or hex mesh'
             cand transform 'Scale, rotate (about the bounding-box centre) and translate'
+            cand collapse 'Collapse short edges, shortest first, keeping the surface manifold (and features)'
             cand completions 'Print a shell completion script (generates completions/)'
             cand man 'Write man pages into a directory (generates man/)'
             cand help 'Print this message or the help of the given subcommand(s)'
@@ -684,6 +715,8 @@ set edit:completion:arg-completer[pymesh] = {|@words|
         &'pymesh;help;tet-boundary'= {
         }
         &'pymesh;help;transform'= {
+        }
+        &'pymesh;help;collapse'= {
         }
         &'pymesh;help;completions'= {
         }

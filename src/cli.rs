@@ -94,6 +94,9 @@ pub enum Command {
     /// Scale, rotate (about the bounding-box centre) and translate.
     #[command(after_help = cc::TRANSFORM_AFTER)]
     Transform(cc::TransformArgs),
+    /// Collapse short edges, shortest first, keeping the surface manifold (and features).
+    #[command(after_help = cc::COLLAPSE_AFTER)]
+    Collapse(cc::CollapseArgs),
     /// Print a shell completion script (generates completions/).
     #[command(hide = true)]
     Completions(CompletionsArgs),

@@ -226,3 +226,37 @@ pub struct TransformArgs {
     #[command(flatten)]
     pub io: MeshIo,
 }
+
+pub const COLLAPSE_AFTER: &str = "\
+Collapses every edge at or below the threshold, shortest first (PyMesh's collapse_short_edges):
+--abs-threshold L, or --rel-threshold R times the average edge length. A collapse is refused
+when it would make the surface non-manifold (link condition), duplicate a face, make a face
+exactly degenerate or turn it by more than 60 degrees; with --preserve-feature, feature edges
+(boundary, non-manifold, dihedral angle above --feature-angle) keep their corners and lines.
+Refused edges are retried while anything changes; a component whose edges are all below the
+threshold is removed. The output has face_sources. Report: threshold, num_edge_collapsed,
+num_short_edges_left, num_components_removed, num_degenerate_faces_removed.
+
+Examples:
+  pymesh collapse scan.ply -o coarse.ply --rel-threshold 0.5
+  pymesh collapse fandisk.off -o fandisk_coarse.off --abs-threshold 0.02 --preserve-feature";
+
+/// Options of `collapse`.
+#[derive(Debug, Args)]
+pub struct CollapseArgs {
+    /// Absolute length threshold.
+    #[arg(long, value_name = "L", conflicts_with = "rel_threshold")]
+    pub abs_threshold: Option<f64>,
+    /// Threshold as a multiple of the average edge length.
+    #[arg(long, value_name = "R")]
+    pub rel_threshold: Option<f64>,
+    /// Keep feature edges and corners.
+    #[arg(long)]
+    pub preserve_feature: bool,
+    /// Dihedral angle in degrees above which an edge is a feature.
+    #[arg(long, default_value_t = 30.0, value_name = "DEG")]
+    pub feature_angle: f64,
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}

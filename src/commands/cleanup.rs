@@ -447,3 +447,33 @@ pub fn merge(g: &Global, a: MergeArgs) -> Result<Status> {
     }
     Ok(Status::Success)
 }
+
+pub fn collapse(g: &Global, a: CollapseArgs) -> Result<Status> {
+    anyhow::ensure!(
+        a.abs_threshold.is_some() || a.rel_threshold.is_some(),
+        "give --abs-threshold or --rel-threshold"
+    );
+    let params = cleanup::CollapseParams {
+        abs_threshold: a.abs_threshold.unwrap_or(0.0),
+        rel_threshold: a.rel_threshold,
+        preserve_feature: a.preserve_feature,
+        feature_angle: a.feature_angle,
+    };
+    run_op(g, "collapse", &a.io, |m| {
+        let (mesh, i) = cleanup::collapse_short_edges(m, &params)?;
+        Ok(Outcome {
+            mesh,
+            info: info(&[
+                ("threshold", json!(i.threshold)),
+                ("num_edge_collapsed", json!(i.num_edge_collapsed)),
+                ("num_short_edges_left", json!(i.num_short_edges_left)),
+                ("num_components_removed", json!(i.num_components_removed)),
+                (
+                    "num_degenerate_faces_removed",
+                    json!(i.num_degenerate_faces_removed),
+                ),
+            ]),
+            maps: info(&[("face_sources", json!(i.face_sources))]),
+        })
+    })
+}

@@ -39,6 +39,7 @@ pub fn run(cli: Cli) -> Result<Status> {
         Command::Submesh(args) => cleanup::submesh(g, args),
         Command::TetBoundary(args) => cleanup::tet_boundary(g, args),
         Command::Transform(args) => cleanup::transform(g, args),
+        Command::Collapse(args) => cleanup::collapse(g, args),
         Command::Completions(args) => generated::completions(args),
         Command::Man(args) => generated::man(args),
     }

@@ -283,3 +283,105 @@ fn transform_moves_and_mirrors() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
 }
+
+/// Total length of the edges whose two faces meet at a dihedral angle above
+/// `deg` degrees (boundary edges count too) and whose ends are both at a position
+/// `keep` accepts; and those ends' positions.
+fn sharp_length(m: &Mesh, deg: f64, keep: &dyn Fn([f64; 3]) -> bool) -> (f64, Vec<[u64; 3]>) {
+    use std::collections::HashMap;
+    let p = |v: u32| -> [f64; 3] {
+        let i = 3 * v as usize;
+        [m.vertices[i], m.vertices[i + 1], m.vertices[i + 2]]
+    };
+    let normal = |f: usize| -> [f64; 3] {
+        let t = &m.faces[3 * f..3 * f + 3];
+        let (a, b, c) = (p(t[0]), p(t[1]), p(t[2]));
+        let (u, w) = (
+            [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
+            [c[0] - a[0], c[1] - a[1], c[2] - a[2]],
+        );
+        let n = [
+            u[1] * w[2] - u[2] * w[1],
+            u[2] * w[0] - u[0] * w[2],
+            u[0] * w[1] - u[1] * w[0],
+        ];
+        let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+        [n[0] / l, n[1] / l, n[2] / l]
+    };
+    let mut faces_of: HashMap<(u32, u32), Vec<usize>> = HashMap::new();
+    for f in 0..m.num_faces() {
+        let t = &m.faces[3 * f..3 * f + 3];
+        for j in 0..3 {
+            let (a, b) = (t[j], t[(j + 1) % 3]);
+            faces_of.entry((a.min(b), a.max(b))).or_default().push(f);
+        }
+    }
+    let cos = deg.to_radians().cos();
+    let mut total = 0.0;
+    let mut ends = Vec::new();
+    for ((a, b), fs) in &faces_of {
+        let sharp = match fs.as_slice() {
+            [f, g] => {
+                let (n, k) = (normal(*f), normal(*g));
+                n[0] * k[0] + n[1] * k[1] + n[2] * k[2] < cos
+            }
+            _ => true,
+        };
+        let (x, y) = (p(*a), p(*b));
+        if sharp && keep(x) && keep(y) {
+            total += ((x[0] - y[0]).powi(2) + (x[1] - y[1]).powi(2) + (x[2] - y[2]).powi(2)).sqrt();
+            ends.push(x.map(f64::to_bits));
+            ends.push(y.map(f64::to_bits));
+        }
+    }
+    (total, ends)
+}
+
+#[test]
+fn collapse_preserves_the_features_of_fandisk() {
+    let Some(corpus) = crate::common::corpus() else {
+        return;
+    };
+    let input = corpus.join("surface_clean/fandisk.off");
+    let m = read(&input);
+    let (lo, hi) = m.bbox().expect("vertices");
+    let diagonal = lo
+        .iter()
+        .zip(&hi)
+        .map(|(a, b)| (b - a) * (b - a))
+        .sum::<f64>()
+        .sqrt();
+    let d = tmp();
+    let o = d.path().join("coarse.ply");
+    let t = format!("{}", 0.05 * diagonal);
+    let r = report(&[
+        "collapse",
+        s(&input),
+        "-o",
+        s(&o),
+        "--abs-threshold",
+        &t,
+        "--preserve-feature",
+    ]);
+    let out = read(&o);
+    // The input's feature network, and the output's sharp edges between input
+    // feature vertices (where preserve_feature keeps every feature vertex).
+    let (before, ends) = sharp_length(&m, 30.0, &|_| true);
+    let on_feature: std::collections::HashSet<[u64; 3]> = ends.into_iter().collect();
+    let (after, _) = sharp_length(&out, 30.0, &|q| on_feature.contains(&q.map(f64::to_bits)));
+    eprintln!(
+        "fandisk: {} -> {} faces, {} collapsed, sharp length {before:.4} -> {after:.4} ({:+.3}%), {} short edges left",
+        m.num_faces(),
+        out.num_faces(),
+        r["num_edge_collapsed"],
+        100.0 * (after - before) / before,
+        r["num_short_edges_left"]
+    );
+    assert!(out.num_faces() < m.num_faces() / 4, "it did collapse");
+    assert!(
+        (after - before).abs() <= 0.01 * before,
+        "{before} -> {after}"
+    );
+    let c = pymesh_core::topology::surface_checks(&out);
+    assert!(c.closed && c.edge_manifold && c.vertex_manifold);
+}

@@ -25,6 +25,7 @@ const COMMANDS: &[&[&str]] = &[
     &["submesh"],
     &["tet-boundary"],
     &["transform"],
+    &["collapse"],
     &["completions"],
     &["man"],
 ];

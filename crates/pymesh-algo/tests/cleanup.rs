@@ -407,3 +407,228 @@ fn transforms_move_points_as_promised() {
     assert!(scale_mesh(&c, &[1.0, 1.0]).is_err());
     assert!(rigid_transform(&c, [0.0; 3], 10.0, &[0.0; 3]).is_err());
 }
+
+// ------------------------------------------------------------------ collapse
+
+use pymesh_algo::cleanup::{CollapseParams, collapse_short_edges};
+use pymesh_core::topology::surface_checks;
+
+fn collapse(m: &Mesh, t: f64) -> (Mesh, pymesh_algo::cleanup::collapse::CollapseInfo) {
+    collapse_short_edges(
+        m,
+        &CollapseParams {
+            abs_threshold: t,
+            ..CollapseParams::default()
+        },
+    )
+    .unwrap()
+}
+
+fn slim() -> Mesh {
+    tri_mesh(
+        &[
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [-0.1, -0.1, -0.1],
+        ],
+        &[[0, 1, 2], [0, 3, 1], [0, 2, 3]],
+    )
+}
+
+#[test]
+fn collapse_oracles() {
+    let t = tri_mesh(
+        &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+        &[[0, 1, 2]],
+    );
+    let (out, info) = collapse(&t, 0.1);
+    assert_eq!(
+        (out.vertices.clone(), out.faces.clone()),
+        (t.vertices.clone(), t.faces.clone())
+    );
+    assert_eq!(info.num_edge_collapsed, 0);
+    assert_eq!(info.face_sources, vec![0]);
+
+    let (out, info) = collapse(&t, 1.1);
+    assert_eq!((out.num_vertices(), out.num_faces()), (0, 0));
+    assert_eq!(info.num_edge_collapsed, 1);
+    assert!(info.face_sources.is_empty());
+
+    let (out, info) = collapse(&slim(), 0.5);
+    assert_eq!((out.num_vertices(), out.num_faces()), (3, 1));
+    assert_eq!(info.num_edge_collapsed, 1);
+    assert_eq!(info.face_sources, vec![0]);
+
+    let mut with_degenerate = slim();
+    with_degenerate.faces.extend([0, 0, 1, 2, 3, 3]);
+    let (out, info) = collapse(&with_degenerate, 0.5);
+    assert_eq!((out.num_vertices(), out.num_faces()), (3, 1));
+    assert_eq!(info.num_edge_collapsed, 1);
+    assert_eq!(info.face_sources, vec![0]);
+    assert_eq!(info.num_degenerate_faces_removed, 2);
+
+    let flat = Mesh {
+        vertices: vec![0.0, 0.0, 1.0, 0.0, 0.0, 1.0],
+        faces: vec![0, 1, 2],
+        ..Mesh::empty(2)
+    };
+    let (out, info) = collapse(&flat, 0.1);
+    assert_eq!(out.vertices, flat.vertices);
+    assert_eq!(info.num_edge_collapsed, 0);
+
+    let tiny = generate_icosphere(1e-6, &[0.0; 3], 0).unwrap();
+    let (out, info) = collapse(&tiny, 0.1);
+    assert_eq!((out.num_vertices(), out.num_faces()), (0, 0));
+    assert!(out.attributes.contains_key("face_sources"));
+    assert_eq!(info.num_components_removed, 1);
+}
+
+/// An icosphere with its vertices jittered tangentially, so edge lengths vary.
+fn bumpy_sphere(order: u32, seed: u64) -> Mesh {
+    let mut m = generate_icosphere(1.0, &[0.0; 3], order).unwrap();
+    let mut state = seed;
+    let h = 0.3 / 2f64.powi(order as i32);
+    for p in m.vertices.chunks_exact_mut(3) {
+        for x in p.iter_mut() {
+            *x += h * (lcg(&mut state) - 0.5);
+        }
+    }
+    m
+}
+
+fn edge_lengths(m: &Mesh) -> Vec<f64> {
+    let mut e: Vec<(u32, u32)> = m
+        .faces
+        .chunks_exact(3)
+        .flat_map(|f| [(f[0], f[1]), (f[1], f[2]), (f[2], f[0])])
+        .map(|(a, b)| (a.min(b), a.max(b)))
+        .collect();
+    e.sort_unstable();
+    e.dedup();
+    let p = |v: u32| &m.vertices[3 * v as usize..3 * v as usize + 3];
+    e.iter()
+        .map(|&(a, b)| {
+            p(a).iter()
+                .zip(p(b))
+                .map(|(x, y)| (x - y) * (x - y))
+                .sum::<f64>()
+                .sqrt()
+        })
+        .collect()
+}
+
+#[test]
+fn after_collapse_no_short_edge_and_still_a_closed_manifold() {
+    for (order, seed) in [(2, 1u64), (3, 2), (3, 3), (4, 4)] {
+        let m = bumpy_sphere(order, seed);
+        for rel in [0.3, 0.6, 0.9] {
+            let (out, info) = collapse_short_edges(
+                &m,
+                &CollapseParams {
+                    rel_threshold: Some(rel),
+                    ..CollapseParams::default()
+                },
+            )
+            .unwrap();
+            let had_short = edge_lengths(&m).iter().any(|&l| l <= info.threshold);
+            assert_eq!(
+                info.num_edge_collapsed > 0,
+                had_short,
+                "order {order} rel {rel}"
+            );
+            assert_eq!(info.num_short_edges_left, 0, "order {order} rel {rel}");
+            let shortest = edge_lengths(&out).into_iter().fold(f64::INFINITY, f64::min);
+            assert!(
+                shortest > info.threshold,
+                "order {order} rel {rel}: {shortest}"
+            );
+            let c = surface_checks(&out);
+            assert!(c.closed && c.edge_manifold && c.vertex_manifold && c.oriented);
+            assert_eq!(c.euler_characteristic, 2, "genus kept");
+            assert_eq!(info.face_sources.len(), out.num_faces());
+            // Every output face has its source's attributes.
+            assert!(
+                info.face_sources
+                    .iter()
+                    .all(|&f| (f as usize) < m.num_faces())
+            );
+        }
+    }
+}
+
+#[test]
+fn preserve_feature_keeps_the_cube_edges() {
+    let mut cube = generate_box_mesh(&BoxParams {
+        box_min: vec![0.0; 3],
+        box_max: vec![1.0; 3],
+        num_samples: vec![6],
+        ..BoxParams::default()
+    })
+    .unwrap();
+    cube.voxels.clear();
+    cube.attributes.clear();
+    let (out, info) = collapse_short_edges(
+        &cube,
+        &CollapseParams {
+            abs_threshold: 0.3,
+            preserve_feature: true,
+            ..CollapseParams::default()
+        },
+    )
+    .unwrap();
+    assert!(info.num_edge_collapsed > 0);
+    assert!(
+        (enclosed_volume(&out) - 1.0).abs() < 1e-12,
+        "faces stay on the cube"
+    );
+    // All 8 corners survive exactly.
+    for corner in 0..8u32 {
+        let c = [
+            f64::from(corner & 1),
+            f64::from((corner >> 1) & 1),
+            f64::from((corner >> 2) & 1),
+        ];
+        assert!(
+            out.vertices.chunks_exact(3).any(|p| p == c),
+            "corner {c:?} kept"
+        );
+    }
+    let c = surface_checks(&out);
+    assert!(c.closed && c.edge_manifold && c.oriented);
+    // Without preserve_feature the same collapse rounds the cube off.
+    let (plain, _) = collapse(&cube, 0.3);
+    assert!(plain.num_faces() <= out.num_faces());
+}
+
+#[test]
+fn collapse_refuses_bad_parameters() {
+    let m = slim();
+    assert!(
+        collapse_short_edges(
+            &m,
+            &CollapseParams {
+                abs_threshold: -1.0,
+                ..Default::default()
+            }
+        )
+        .is_err()
+    );
+    assert!(
+        collapse_short_edges(
+            &m,
+            &CollapseParams {
+                rel_threshold: Some(f64::NAN),
+                ..Default::default()
+            }
+        )
+        .is_err()
+    );
+    let quads = Mesh {
+        vertices: vec![0.0; 12],
+        faces: vec![0, 1, 2, 3],
+        vertex_per_face: 4,
+        ..Mesh::empty(3)
+    };
+    assert!(collapse_short_edges(&quads, &CollapseParams::default()).is_err());
+}

@@ -3,14 +3,17 @@
 //! as PyMesh names them), and carries the input's attributes to the output
 //! wherever the operation defines where each element came from.
 
+pub mod collapse;
 pub mod duplicated_faces;
 pub mod duplicated_vertices;
 pub mod isolated;
 pub mod merge;
 pub mod separate;
 pub mod submesh;
+mod surface;
 pub mod transform;
 
+pub use collapse::{CollapseParams, collapse_short_edges};
 pub use duplicated_faces::remove_duplicated_faces;
 pub use duplicated_vertices::{remove_duplicated_vertices, remove_duplicated_vertices_raw};
 pub use isolated::{remove_isolated_vertices, remove_isolated_vertices_raw, tet_boundary};

@@ -1,0 +1,189 @@
+//! An editable triangle surface for the local operations (collapse, flips,
+//! splits): positions, faces with an alive flag, and per-vertex incident-face
+//! lists kept up to date by every edit. Faces keep their slot (and their source
+//! face) until the surface is turned back into a [`Mesh`].
+
+use pymesh_core::Mesh;
+use pymesh_core::predicates::{collinear3d, orient2d};
+
+use crate::carry;
+
+pub(crate) type P3 = [f64; 3];
+
+pub(crate) struct Surface {
+    /// 2 or 3; 2D points have z = 0.
+    pub dim: usize,
+    pub pos: Vec<P3>,
+    pub faces: Vec<[u32; 3]>,
+    pub alive: Vec<bool>,
+    /// Input face each face slot came from.
+    pub source: Vec<u32>,
+    /// Alive faces incident to each vertex, in no particular order.
+    pub vf: Vec<Vec<u32>>,
+    /// Input vertex whose attribute rows each vertex takes.
+    pub vsource: Vec<u32>,
+}
+
+impl Surface {
+    /// The triangles of `mesh`; faces with a repeated index are left out (they are
+    /// no triangles), and counted in the second value.
+    pub fn new(mesh: &Mesh) -> (Self, usize) {
+        let d = mesh.dim;
+        let pos: Vec<P3> = mesh
+            .vertices
+            .chunks_exact(d)
+            .map(|p| [p[0], p[1], if d == 3 { p[2] } else { 0.0 }])
+            .collect();
+        let nv = pos.len();
+        let mut s = Surface {
+            dim: d,
+            pos,
+            faces: Vec::new(),
+            alive: Vec::new(),
+            source: Vec::new(),
+            vf: vec![Vec::new(); nv],
+            vsource: (0..nv as u32).collect(),
+        };
+        let mut dropped = 0;
+        for (i, f) in mesh.faces.chunks_exact(3).enumerate() {
+            let f = [f[0], f[1], f[2]];
+            if f[0] == f[1] || f[1] == f[2] || f[0] == f[2] {
+                dropped += 1;
+                continue;
+            }
+            s.push_face(f, i as u32);
+        }
+        (s, dropped)
+    }
+
+    pub fn push_face(&mut self, f: [u32; 3], source: u32) -> u32 {
+        let id = self.faces.len() as u32;
+        self.faces.push(f);
+        self.alive.push(true);
+        self.source.push(source);
+        for &v in &f {
+            self.vf[v as usize].push(id);
+        }
+        id
+    }
+
+    pub fn kill_face(&mut self, f: u32) {
+        if !self.alive[f as usize] {
+            return;
+        }
+        self.alive[f as usize] = false;
+        for v in self.faces[f as usize] {
+            let list = &mut self.vf[v as usize];
+            if let Some(i) = list.iter().position(|&x| x == f) {
+                list.swap_remove(i);
+            }
+        }
+    }
+
+    /// Vertices sharing a face with `v` (sorted, without `v`).
+    pub fn neighbours(&self, v: u32) -> Vec<u32> {
+        let mut n: Vec<u32> = self.vf[v as usize]
+            .iter()
+            .flat_map(|&f| self.faces[f as usize])
+            .filter(|&w| w != v)
+            .collect();
+        n.sort_unstable();
+        n.dedup();
+        n
+    }
+
+    /// Alive faces with both `a` and `b`.
+    pub fn edge_faces(&self, a: u32, b: u32) -> Vec<u32> {
+        self.vf[a as usize]
+            .iter()
+            .copied()
+            .filter(|&f| self.faces[f as usize].contains(&b))
+            .collect()
+    }
+
+    /// Whether `v` has an incident edge with one face (or is non-manifold there).
+    pub fn is_boundary_vertex(&self, v: u32) -> bool {
+        self.neighbours(v)
+            .into_iter()
+            .any(|w| self.edge_faces(v, w).len() != 2)
+    }
+
+    pub fn len2(&self, a: u32, b: u32) -> f64 {
+        let (p, q) = (self.pos[a as usize], self.pos[b as usize]);
+        (0..3).map(|i| (p[i] - q[i]) * (p[i] - q[i])).sum()
+    }
+
+    /// Whether the triangle's corners are exactly collinear (exact predicates).
+    pub fn degenerate(&self, p: [P3; 3]) -> bool {
+        if self.dim == 2 {
+            orient2d([p[0][0], p[0][1]], [p[1][0], p[1][1]], [p[2][0], p[2][1]]) == 0
+        } else {
+            collinear3d(p[0], p[1], p[2])
+        }
+    }
+
+    pub fn points(&self, f: [u32; 3]) -> [P3; 3] {
+        f.map(|v| self.pos[v as usize])
+    }
+
+    /// Back to a mesh: alive faces in slot order, the vertices they use (in index
+    /// order); attributes copied from each face's source face and each vertex's
+    /// source vertex. Returns the mesh and the source face of each output face.
+    pub fn to_mesh(&self, input: &Mesh) -> (Mesh, Vec<u32>) {
+        let nv = self.pos.len();
+        let mut used = vec![false; nv];
+        let mut kept = Vec::new();
+        for (i, f) in self.faces.iter().enumerate() {
+            if self.alive[i] {
+                kept.push(i);
+                for &v in f {
+                    used[v as usize] = true;
+                }
+            }
+        }
+        let mut index = vec![u32::MAX; nv];
+        let mut vsrc = Vec::new();
+        let mut vertices = Vec::new();
+        for v in 0..nv {
+            if used[v] {
+                index[v] = vsrc.len() as u32;
+                vsrc.push(self.vsource[v]);
+                vertices.extend_from_slice(&self.pos[v][..self.dim]);
+            }
+        }
+        let faces: Vec<u32> = kept
+            .iter()
+            .flat_map(|&f| self.faces[f].map(|v| index[v as usize]))
+            .collect();
+        let fsrc: Vec<u32> = kept.iter().map(|&f| self.source[f]).collect();
+        let mut out = Mesh {
+            vertices,
+            faces,
+            ..Mesh::empty(self.dim)
+        };
+        carry::carry(input, &mut out, pymesh_core::Domain::Vertex, &vsrc);
+        carry::carry(input, &mut out, pymesh_core::Domain::Face, &fsrc);
+        (out, fsrc)
+    }
+}
+
+pub(crate) fn sub(a: P3, b: P3) -> P3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+pub(crate) fn cross(a: P3, b: P3) -> P3 {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+pub(crate) fn dot(a: P3, b: P3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// Unnormalised normal of a triangle.
+pub(crate) fn normal(p: [P3; 3]) -> P3 {
+    cross(sub(p[1], p[0]), sub(p[2], p[0]))
+}
