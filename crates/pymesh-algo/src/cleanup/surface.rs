@@ -3,7 +3,7 @@
 //! lists kept up to date by every edit. Faces keep their slot (and their source
 //! face) until the surface is turned back into a [`Mesh`].
 
-use pymesh_core::Mesh;
+use pymesh_core::{Attribute, Domain, Mesh};
 use pymesh_core::predicates::{collinear3d, orient2d};
 
 use crate::carry;
@@ -20,8 +20,11 @@ pub(crate) struct Surface {
     pub source: Vec<u32>,
     /// Alive faces incident to each vertex, in no particular order.
     pub vf: Vec<Vec<u32>>,
-    /// Input vertex whose attribute rows each vertex takes.
+    /// Input vertex whose attribute rows each input vertex takes.
     pub vsource: Vec<u32>,
+    /// Vertices added by an edit, from index `vsource.len()` on: `(u, w, t)` means
+    /// the point (and attribute rows) `(1 − t)·u + t·w`.
+    pub mix: Vec<(u32, u32, f64)>,
 }
 
 impl Surface {
@@ -43,6 +46,7 @@ impl Surface {
             source: Vec::new(),
             vf: vec![Vec::new(); nv],
             vsource: (0..nv as u32).collect(),
+            mix: Vec::new(),
         };
         let mut dropped = 0;
         for (i, f) in mesh.faces.chunks_exact(3).enumerate() {
@@ -54,6 +58,16 @@ impl Surface {
             s.push_face(f, i as u32);
         }
         (s, dropped)
+    }
+
+    /// Adds a vertex at `p` on the segment uw (`p ≈ (1 − t)·u + t·w`, which is how
+    /// its attributes are interpolated).
+    pub fn add_vertex(&mut self, p: P3, u: u32, w: u32, t: f64) -> u32 {
+        let id = self.pos.len() as u32;
+        self.pos.push(p);
+        self.vf.push(Vec::new());
+        self.mix.push((u, w, t));
+        id
     }
 
     pub fn push_face(&mut self, f: [u32; 3], source: u32) -> u32 {
@@ -127,8 +141,9 @@ impl Surface {
     }
 
     /// Back to a mesh: alive faces in slot order, the vertices they use (in index
-    /// order); attributes copied from each face's source face and each vertex's
-    /// source vertex. Returns the mesh and the source face of each output face.
+    /// order); face attributes copied from each face's source face, vertex
+    /// attributes from each vertex's source vertex (interpolated for added ones).
+    /// Returns the mesh and the source face of each output face.
     pub fn to_mesh(&self, input: &Mesh) -> (Mesh, Vec<u32>) {
         let nv = self.pos.len();
         let mut used = vec![false; nv];
@@ -142,12 +157,12 @@ impl Surface {
             }
         }
         let mut index = vec![u32::MAX; nv];
-        let mut vsrc = Vec::new();
+        let mut out_vertices: Vec<u32> = Vec::new();
         let mut vertices = Vec::new();
         for v in 0..nv {
             if used[v] {
-                index[v] = vsrc.len() as u32;
-                vsrc.push(self.vsource[v]);
+                index[v] = out_vertices.len() as u32;
+                out_vertices.push(v as u32);
                 vertices.extend_from_slice(&self.pos[v][..self.dim]);
             }
         }
@@ -161,8 +176,41 @@ impl Surface {
             faces,
             ..Mesh::empty(self.dim)
         };
-        carry::carry(input, &mut out, pymesh_core::Domain::Vertex, &vsrc);
-        carry::carry(input, &mut out, pymesh_core::Domain::Face, &fsrc);
+        let n_input = self.vsource.len();
+        if self.mix.is_empty() {
+            let vsrc: Vec<u32> = out_vertices
+                .iter()
+                .map(|&v| self.vsource[v as usize])
+                .collect();
+            carry::carry(input, &mut out, Domain::Vertex, &vsrc);
+        } else {
+            let rows = input.num_vertices();
+            for (name, a) in &input.attributes {
+                if a.domain != Domain::Vertex || a.rows() != rows {
+                    continue;
+                }
+                let w = a.width;
+                // Rows of every surface vertex, added ones after the ones they mix.
+                let mut all: Vec<f64> = Vec::with_capacity(nv * w);
+                for &s in &self.vsource {
+                    all.extend_from_slice(&a.values[s as usize * w..(s as usize + 1) * w]);
+                }
+                for &(u, v, t) in &self.mix {
+                    for c in 0..w {
+                        let (x, y) = (all[u as usize * w + c], all[v as usize * w + c]);
+                        all.push((1.0 - t) * x + t * y);
+                    }
+                }
+                debug_assert_eq!(all.len(), (n_input + self.mix.len()) * w);
+                let values = out_vertices
+                    .iter()
+                    .flat_map(|&v| all[v as usize * w..(v as usize + 1) * w].iter().copied())
+                    .collect();
+                out.attributes
+                    .insert(name.clone(), Attribute::new(Domain::Vertex, w, values));
+            }
+        }
+        carry::carry(input, &mut out, Domain::Face, &fsrc);
         (out, fsrc)
     }
 }
