@@ -103,7 +103,10 @@ mod tests {
     #[test]
     fn picks_and_averages_rows() {
         let a = Attribute::new(Domain::Vertex, 2, vec![0.0, 1.0, 2.0, 3.0, 4.0, 5.0]);
-        assert_eq!(pick_rows(&a, &[2, 0, 2]), vec![4.0, 5.0, 0.0, 1.0, 4.0, 5.0]);
+        assert_eq!(
+            pick_rows(&a, &[2, 0, 2]),
+            vec![4.0, 5.0, 0.0, 1.0, 4.0, 5.0]
+        );
         assert_eq!(average_rows(&a, &[1, 0, 1], 2), vec![2.0, 3.0, 2.0, 3.0]);
         assert_eq!(average_rows(&a, &[0, 0, 0], 2), vec![2.0, 3.0, 0.0, 0.0]);
     }
