@@ -9,6 +9,7 @@ pub mod carry;
 pub mod generate;
 pub mod highlight;
 pub mod meshstat;
+pub mod remesh;
 
 /// Why an algorithm refused its input.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -1,0 +1,217 @@
+//! PyMesh's `subdivide(mesh, order, method)`: 1 → 4 triangle refinement, with
+//! midpoint ("simple") or Loop positions.
+
+use pymesh_core::topology::EdgeTable;
+use pymesh_core::{Domain, Mesh};
+
+use super::{Means, check, check_count, surface_part};
+use crate::carry::carry;
+use crate::{AlgoError, invalid};
+
+/// How [`subdivide`] places the vertices of each refinement.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SubdivisionMethod {
+    /// New vertices at edge midpoints; old vertices stay (PyMesh's `"simple"`).
+    #[default]
+    Simple,
+    /// Loop's approximating scheme (PyMesh's `"loop"`).
+    Loop,
+}
+
+/// Subdivides a triangle mesh `order` times; each time every triangle splits
+/// into four through its edge midpoints.
+///
+/// Vertex numbering: the input's #V vertices keep their indices and positions
+/// (for [`SubdivisionMethod::Simple`]), then one new vertex per unique edge, in
+/// `(min, max)` endpoint order (an edge joining a vertex to itself gets one too).
+/// Face `f` = `(a, b, c)` becomes faces `4f .. 4f+3`:
+/// `(a, ab, ca)`, `(ab, b, bc)`, `(ca, bc, c)`, `(ab, bc, ca)`, all oriented as `f`.
+/// So each order gives #F·4 faces and #V + #E vertices, and keeps the Euler
+/// characteristic and the closed / manifold / oriented status.
+///
+/// Loop (C. Loop, "Smooth subdivision surfaces based on triangles", 1987):
+/// an edge used by exactly two faces gets `3/8 (a + b) + 1/8 (c + d)`
+/// (c, d the opposite vertices), an old vertex of valence n with no crease edge
+/// gets `(1 − nβ) v + β Σ neighbours` with Loop's original
+/// `β = (5/8 − (3/8 + cos(2π/n)/4)²) / n` (3/16 for n = 3, 1/16 for n = 6).
+/// Boundary edges (one face) and non-manifold edges (three faces or more) are
+/// creases, as in Hoppe et al. 1994 / Biermann et al. 2000: their new vertex is the
+/// midpoint, an old vertex on exactly two crease edges gets
+/// `3/4 v + 1/8 (n₁ + n₂)` (the cubic B-spline rule along the crease), and one on
+/// one or on three or more crease edges is a corner and stays put. Vertices used by
+/// no face stay put. Every position is a convex combination of old positions, so
+/// the result lies in the convex hull of the input.
+///
+/// Returns the mesh and `ori_face_index` (#F·4^order): the input face each output
+/// face came from (`i / 4^order`).
+///
+/// Attributes: face rows are copied from the source face; vertex rows of old
+/// vertices are kept and each new edge vertex gets the mean of its endpoints'
+/// rows, for both methods (attributes are interpolated linearly, not smoothed).
+/// The output is a surface: voxels and voxel attributes are dropped (a subdivided
+/// boundary no longer bounds the voxels). `order == 0` returns the mesh unchanged
+/// with the identity map.
+///
+/// # Errors
+/// [`AlgoError::InvalidMesh`] for an invalid mesh or quad faces (triangulate them
+/// first, e.g. with [`super::quad_to_tri`]); [`AlgoError::InvalidParameter`]
+/// (`order`) when the result would exceed [`super::MAX_OUTPUT`] faces or vertices.
+pub fn subdivide(
+    mesh: &Mesh,
+    order: usize,
+    method: SubdivisionMethod,
+) -> Result<(Mesh, Vec<u32>), AlgoError> {
+    check(mesh)?;
+    let nf = mesh.num_faces();
+    if order == 0 {
+        return Ok((mesh.clone(), (0..nf as u32).collect()));
+    }
+    if mesh.vertex_per_face != 3 {
+        return Err(AlgoError::InvalidMesh(
+            "subdivide needs triangles, the faces are quads (use quad_to_tri first)".into(),
+        ));
+    }
+    let mut count = nf as u64;
+    if nf > 0 {
+        for _ in 0..order {
+            count = count.saturating_mul(4);
+            if count > super::MAX_OUTPUT {
+                return Err(invalid(
+                    "order",
+                    format!("{nf} faces subdivided {order} times is too many faces"),
+                ));
+            }
+        }
+    }
+    let mut cur = surface_part(mesh);
+    let mut map: Vec<u32> = (0..nf as u32).collect();
+    if nf > 0 {
+        for _ in 0..order {
+            cur = refine(&cur, method)?;
+            map = (0..4 * map.len()).map(|i| map[i / 4]).collect();
+        }
+    }
+    carry(mesh, &mut cur, Domain::Face, &map);
+    Ok((cur, map))
+}
+
+/// One 1 → 4 refinement of a triangle mesh (vertex attributes carried).
+fn refine(m: &Mesh, method: SubdivisionMethod) -> Result<Mesh, AlgoError> {
+    let table = EdgeTable::new(m);
+    let nv = m.num_vertices();
+    let ne = table.len();
+    check_count("order", "vertices", (nv + ne) as u64)?;
+    let edge_vertex = |a: u32, b: u32| -> u32 {
+        let key = [a.min(b), a.max(b)];
+        // Every face side is in the table; the fallback is never taken.
+        (nv + table.edges.binary_search(&key).unwrap_or(0)) as u32
+    };
+    let mut faces = Vec::with_capacity(4 * m.faces.len());
+    for f in m.face_iter() {
+        let (a, b, c) = (f[0], f[1], f[2]);
+        let (ab, bc, ca) = (edge_vertex(a, b), edge_vertex(b, c), edge_vertex(c, a));
+        faces.extend_from_slice(&[a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca]);
+    }
+    let mut means = Means::new();
+    for e in &table.edges {
+        means.push(e);
+    }
+    let vertices = match method {
+        SubdivisionMethod::Simple => means.extend(&m.vertices, m.dim),
+        SubdivisionMethod::Loop => loop_positions(m, &table),
+    };
+    let mut out = Mesh {
+        dim: m.dim,
+        vertices,
+        faces,
+        vertex_per_face: 3,
+        ..Mesh::empty(m.dim)
+    };
+    means.carry_vertices(m, &mut out);
+    Ok(out)
+}
+
+/// Loop's smoothing weight for an interior vertex of valence `n ≥ 1`.
+fn loop_beta(n: usize) -> f64 {
+    let n = n as f64;
+    let c = 3.0 / 8.0 + (2.0 * std::f64::consts::PI / n).cos() / 4.0;
+    (5.0 / 8.0 - c * c) / n
+}
+
+/// Positions of the old vertices (moved) then of the edge vertices, for Loop.
+fn loop_positions(m: &Mesh, table: &EdgeTable) -> Vec<f64> {
+    let d = m.dim;
+    let nv = m.num_vertices();
+    let ne = table.len();
+    let p = |i: u32| &m.vertices[i as usize * d..(i as usize + 1) * d];
+    // The vertex opposite each use of each edge (two kept, which is all a smooth edge has).
+    let mut opposite = vec![[u32::MAX; 2]; ne];
+    let mut seen = vec![0u32; ne];
+    for f in m.face_iter() {
+        for k in 0..3 {
+            let (a, b, c) = (f[k], f[(k + 1) % 3], f[(k + 2) % 3]);
+            if let Ok(e) = table.edges.binary_search(&[a.min(b), a.max(b)]) {
+                if (seen[e] as usize) < 2 {
+                    opposite[e][seen[e] as usize] = c;
+                }
+                seen[e] += 1;
+            }
+        }
+    }
+    // Neighbour sums over all edges and over crease edges, in sorted edge order.
+    let mut valence = vec![0usize; nv];
+    let mut sum = vec![0.0; nv * d];
+    let mut creases = vec![0usize; nv];
+    let mut crease_sum = vec![0.0; nv * d];
+    for (e, &[a, b]) in table.edges.iter().enumerate() {
+        if a == b {
+            continue;
+        }
+        let crease = table.uses[e] != 2;
+        for (v, w) in [(a, b), (b, a)] {
+            let (v, pw) = (v as usize, p(w));
+            valence[v] += 1;
+            for c in 0..d {
+                sum[v * d + c] += pw[c];
+            }
+            if crease {
+                creases[v] += 1;
+                for c in 0..d {
+                    crease_sum[v * d + c] += pw[c];
+                }
+            }
+        }
+    }
+    let mut out = Vec::with_capacity((nv + ne) * d);
+    for v in 0..nv {
+        let pv = p(v as u32);
+        let n = valence[v];
+        for c in 0..d {
+            let x = if n == 0 {
+                pv[c]
+            } else if creases[v] == 0 {
+                let beta = loop_beta(n);
+                (1.0 - n as f64 * beta) * pv[c] + beta * sum[v * d + c]
+            } else if creases[v] == 2 {
+                0.75 * pv[c] + 0.125 * crease_sum[v * d + c]
+            } else {
+                pv[c]
+            };
+            out.push(x);
+        }
+    }
+    for (e, &[a, b]) in table.edges.iter().enumerate() {
+        let (pa, pb) = (p(a), p(b));
+        let smooth = table.uses[e] == 2 && a != b && opposite[e][1] != u32::MAX;
+        for c in 0..d {
+            let x = if smooth {
+                let (pc, pd) = (p(opposite[e][0]), p(opposite[e][1]));
+                0.375 * (pa[c] + pb[c]) + 0.125 * (pc[c] + pd[c])
+            } else {
+                (pa[c] + pb[c]) / 2.0
+            };
+            out.push(x);
+        }
+    }
+    out
+}
