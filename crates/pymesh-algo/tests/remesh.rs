@@ -471,6 +471,29 @@ fn split_guarantee_on_random_triangles() {
 }
 
 #[test]
+fn split_large_thin_and_obtuse_triangles() {
+    // Faces many times the limit in both directions need chords split again.
+    for (name, v, limit) in [
+        ("equilateral", vec![0., 0., 10., 0., 5., 8.660254], 0.1),
+        ("needle", vec![0., 0., 10., 0., 5., 0.001], 0.1),
+        ("cap", vec![0., 0., 10., 0., 5., 0.5], 0.05),
+        ("obtuse", vec![0., 0., 10., 0., 9.9, 0.2], 0.01),
+        ("right", vec![0., 0., 3., 0., 0., 3.], 0.02),
+    ] {
+        let m = tri_mesh(2, v, vec![0, 1, 2]);
+        let (out, map) = split_long_edges(&m, limit).unwrap();
+        assert!(out.num_faces() > 100, "{name}");
+        assert_split_valid(&m, &out, &map, limit);
+        let c = surface_checks(&out);
+        assert_eq!(
+            (c.num_boundary_loops, c.euler_characteristic),
+            (1, 1),
+            "{name}"
+        );
+    }
+}
+
+#[test]
 fn split_keeps_an_icosphere_closed() {
     let s = generate_icosphere(1.0, &[0.0; 3], 1).unwrap();
     for limit in [0.5, 0.2, 0.07] {

@@ -1,5 +1,8 @@
 //! PyMesh's `split_long_edges(mesh, max_edge_length)` (`LongEdgeRemoval`).
 
+use std::cmp::Ordering;
+use std::collections::{BinaryHeap, HashMap};
+
 use pymesh_core::topology::EdgeTable;
 use pymesh_core::{Attribute, Domain, Mesh};
 
@@ -7,11 +10,10 @@ use super::{check, check_count, surface_part};
 use crate::carry::carry;
 use crate::{AlgoError, invalid};
 
-/// Passes [`split_long_edges`] makes at most. Each pass leaves every edge of the
-/// previous pass at most `max_edge_length` long; the new edges are chords of the
-/// previous faces, and after two or three passes they are as well (see the
-/// function's notes). The bound is never reached on the inputs we know of.
-pub const MAX_SPLIT_PASSES: usize = 64;
+/// Split-and-re-triangulate passes [`split_long_edges`] makes before it finishes
+/// with longest-edge bisection. Two or three passes suffice on every input we
+/// tried (large fat triangles, needles, caps), so the bisection is a safety net.
+pub const MAX_SPLIT_PASSES: usize = 8;
 
 /// Splits every edge longer than `max_edge_length` and re-triangulates the faces
 /// around it, until no edge of the mesh is longer than `max_edge_length`.
@@ -33,10 +35,20 @@ pub const MAX_SPLIT_PASSES: usize = 64;
 /// keep the face's orientation. A zero-area face (collinear or repeated corners)
 /// gives zero-area triangles whose edges are no longer than the split pieces.
 ///
-/// Passes repeat until no edge is too long (the chords of a large face can be:
+/// Passes repeat while an edge is too long (the chords of a large face can be:
 /// they are split in the next pass, whose faces are thin slivers whose zipper
-/// chords are short). Output faces are numbered in face order, the pieces of a
-/// face together, and new vertices follow the old ones in sorted-edge order.
+/// chords are short; two or three passes in practice). Should
+/// [`MAX_SPLIT_PASSES`] passes not suffice, the remaining long edges are bisected
+/// at their midpoints, globally longest first, splitting each face on the edge
+/// into two through its opposite corner (Rivara's longest-edge bisection). That
+/// terminates on any input: the bisected edge is the longest of the mesh, hence of
+/// its faces, so the new edges (its halves and the medians, ≤ √3/2 of it by the
+/// parallelogram law) are all shorter than √3/2 of the current maximum; once the
+/// finitely many edges above that bound are bisected, the maximum has shrunk by
+/// √3/2.
+///
+/// Output faces are numbered in face order, the pieces of a face together, and new
+/// vertices follow the old ones in sorted-edge order (bisection vertices last).
 ///
 /// Returns the mesh and `ori_face_indices`: per output face, its input face.
 /// Attributes: face rows copied from the source face; vertex rows of new vertices
@@ -47,8 +59,7 @@ pub const MAX_SPLIT_PASSES: usize = 64;
 /// # Errors
 /// [`AlgoError::InvalidParameter`] for a `max_edge_length` that is not positive
 /// and finite or so small that the result would exceed [`super::MAX_OUTPUT`]
-/// vertices; [`AlgoError::InvalidMesh`] for an invalid mesh, quad faces, or (never
-/// seen) no convergence within [`MAX_SPLIT_PASSES`] passes.
+/// vertices; [`AlgoError::InvalidMesh`] for an invalid mesh or quad faces.
 pub fn split_long_edges(mesh: &Mesh, max_edge_length: f64) -> Result<(Mesh, Vec<u32>), AlgoError> {
     if !(max_edge_length.is_finite() && max_edge_length > 0.0) {
         return Err(invalid(
@@ -64,24 +75,16 @@ pub fn split_long_edges(mesh: &Mesh, max_edge_length: f64) -> Result<(Mesh, Vec<
     }
     let mut cur = surface_part(mesh);
     let mut map: Vec<u32> = (0..mesh.num_faces() as u32).collect();
-    let mut converged = false;
     for _ in 0..MAX_SPLIT_PASSES {
         match split_pass(&cur, max_edge_length)? {
-            None => {
-                converged = true;
-                break;
-            }
+            None => break,
             Some((next, parent)) => {
                 map = parent.iter().map(|&p| map[p as usize]).collect();
                 cur = next;
             }
         }
     }
-    if !converged {
-        return Err(AlgoError::InvalidMesh(format!(
-            "split_long_edges did not converge in {MAX_SPLIT_PASSES} passes"
-        )));
-    }
+    bisect_long_edges(&mut cur, &mut map, max_edge_length)?;
     carry(mesh, &mut cur, Domain::Face, &map);
     Ok((cur, map))
 }
@@ -242,4 +245,146 @@ fn zipper(f: &[u32], sides: &[Vec<u32>; 3], vertices: &[f64], d: usize, out: &mu
         }
     }
     out.extend_from_slice(&[chain1[n1 - 1], b, chain2[n2 - 1]]);
+}
+
+/// An edge length ordered by `total_cmp` (lengths are finite and non-negative).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Length(f64);
+
+impl Eq for Length {}
+
+impl PartialOrd for Length {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Length {
+    fn cmp(&self, other: &Self) -> Ordering {
+        self.0.total_cmp(&other.0)
+    }
+}
+
+/// Longest-edge bisection of every edge longer than `limit`, globally longest
+/// first (ties: larger endpoint key first), in place; `map` follows the faces.
+/// A no-op when no edge is too long.
+fn bisect_long_edges(m: &mut Mesh, map: &mut Vec<u32>, limit: f64) -> Result<(), AlgoError> {
+    let d = m.dim;
+    let sorted = |a: u32, b: u32| [a.min(b), a.max(b)];
+    let mut heap: BinaryHeap<(Length, [u32; 2])> = BinaryHeap::new();
+    let table = EdgeTable::new(m);
+    for &[a, b] in &table.edges {
+        let len = dist(m, a, b);
+        if len > limit {
+            heap.push((Length(len), [a, b]));
+        }
+    }
+    if heap.is_empty() {
+        return Ok(());
+    }
+    let mut faces: Vec<[u32; 3]> = m.face_iter().map(|f| [f[0], f[1], f[2]]).collect();
+    // Faces on each edge (lookups only; the lists are filled in a fixed order).
+    let mut on_edge: HashMap<[u32; 2], Vec<u32>> = HashMap::new();
+    for (i, f) in faces.iter().enumerate() {
+        for k in 0..3 {
+            on_edge
+                .entry(sorted(f[k], f[(k + 1) % 3]))
+                .or_default()
+                .push(i as u32);
+        }
+    }
+    let vertex_attrs: Vec<String> = m
+        .attributes
+        .iter()
+        .filter(|(_, a)| a.domain == Domain::Vertex && a.rows() == m.num_vertices())
+        .map(|(n, _)| n.clone())
+        .collect();
+    while let Some((_, key)) = heap.pop() {
+        let Some(list) = on_edge.get(&key) else {
+            continue;
+        };
+        let mut work = list.clone();
+        work.dedup();
+        // The midpoint, for positions and vertex attributes alike.
+        let mid = m.num_vertices() as u32;
+        check_count("max_edge_length", "vertices", mid as u64 + 1)?;
+        let (a, b) = (key[0] as usize, key[1] as usize);
+        for c in 0..d {
+            let (x, y) = (m.vertices[a * d + c], m.vertices[b * d + c]);
+            m.vertices.push(x + (y - x) * 0.5);
+        }
+        for name in &vertex_attrs {
+            if let Some(attr) = m.attributes.get_mut(name) {
+                let w = attr.width;
+                for c in 0..w {
+                    let (x, y) = (attr.values[a * w + c], attr.values[b * w + c]);
+                    attr.values.push(x + (y - x) * 0.5);
+                }
+            }
+        }
+        while let Some(fi) = work.pop() {
+            let f = faces[fi as usize];
+            let Some(k) = (0..3).find(|&k| sorted(f[k], f[(k + 1) % 3]) == key) else {
+                continue;
+            };
+            let (x, y, c) = (f[k], f[(k + 1) % 3], f[(k + 2) % 3]);
+            for j in 0..3 {
+                if let Some(l) = on_edge.get_mut(&sorted(f[j], f[(j + 1) % 3])) {
+                    l.retain(|&g| g != fi);
+                }
+            }
+            let ni = faces.len() as u32;
+            faces[fi as usize] = [x, mid, c];
+            faces.push([mid, y, c]);
+            map.push(map[fi as usize]);
+            for g in [fi, ni] {
+                let f = faces[g as usize];
+                for j in 0..3 {
+                    let (p, q) = (f[j], f[(j + 1) % 3]);
+                    on_edge.entry(sorted(p, q)).or_default().push(g);
+                    let len = dist(m, p, q);
+                    if len > limit {
+                        heap.push((Length(len), sorted(p, q)));
+                    }
+                }
+                // A face with repeated corners can hold the edge twice.
+                work.push(g);
+            }
+        }
+        on_edge.remove(&key);
+    }
+    m.faces = faces.concat();
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bisection_alone_meets_the_limit() {
+        // The fallback on its own: random triangles, a repeated-index face and a
+        // collinear one, all edges end up short and the area is kept.
+        let mut state = 3u64;
+        let mut rnd = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut v: Vec<f64> = (0..18).map(|_| 4.0 * rnd()).collect();
+        v.extend_from_slice(&[0.0, 0.0, 0.0, 3.0, 0.0, 0.0, 1.0, 0.0, 0.0]);
+        let faces = vec![0, 1, 2, 3, 4, 5, 0, 0, 1, 6, 7, 8];
+        let mut m = Mesh::from_faces(3, v, faces, 3).unwrap();
+        let area = |m: &Mesh| -> f64 { pymesh_core::geometry::face_areas(m).iter().sum() };
+        let before = area(&m);
+        let mut map: Vec<u32> = (0..4).collect();
+        bisect_long_edges(&mut m, &mut map, 0.3).unwrap();
+        m.validate().unwrap();
+        assert_eq!(map.len(), m.num_faces());
+        let t = EdgeTable::new(&m);
+        assert!(t.edges.iter().all(|&[a, b]| dist(&m, a, b) <= 0.3));
+        assert!((area(&m) - before).abs() < 1e-9 * before);
+        assert!(m.num_faces() > 40);
+    }
 }
