@@ -616,6 +616,19 @@ fn quad_to_tri_oracles() {
 }
 
 #[test]
+fn quad_to_tri_on_a_hex_mesh_gives_its_surface() {
+    // The boundary quads of a hex mesh become triangles; the hexes are dropped.
+    let h = hexes(2);
+    let (m, map) = quad_to_tri(&h, false).unwrap();
+    assert_eq!(m.num_faces(), 2 * h.num_faces());
+    assert!(m.voxels.is_empty() && m.attribute("cell_index").is_none());
+    assert_eq!(map.len(), m.num_faces());
+    assert!(closed_manifold(&m));
+    assert!((pymesh_core::geometry::enclosed_volume(&m) - 1.0).abs() < 1e-12);
+    assert_x_attribute(&m);
+}
+
+#[test]
 fn quad_to_tri_grid_and_passthrough() {
     let q = with_x_attribute(box_mesh(2, false, 3, false));
     let (m, map) = quad_to_tri(&q, true).unwrap();
@@ -715,6 +728,34 @@ fn hex_to_tet_six_tets_are_conforming() {
     h.attributes.clear();
     let (m, _) = hex_to_tet(&h, false, 0).unwrap();
     assert_tets_fill(&m, 1.0);
+}
+
+#[test]
+fn hex_to_tet_conforms_under_any_numbering() {
+    // Random vertex numberings of a 3×3×3 hex grid: each hex's cone apex and face
+    // diagonals change, the split stays conforming and positive.
+    let base = hexes(3);
+    let nv = base.num_vertices();
+    let mut rng = Rng(11);
+    for _ in 0..10 {
+        let mut perm: Vec<u32> = (0..nv as u32).collect();
+        for i in (1..nv).rev() {
+            let j = (rng.next() * (i + 1) as f64) as usize;
+            perm.swap(i, j);
+        }
+        let mut h = base.clone();
+        h.attributes.clear();
+        for (i, &p) in perm.iter().enumerate() {
+            let p = p as usize;
+            h.vertices[3 * p..3 * p + 3].copy_from_slice(base.vertex(i));
+        }
+        for x in h.voxels.iter_mut() {
+            *x = perm[*x as usize];
+        }
+        let (m, _) = hex_to_tet(&h, false, 0).unwrap();
+        assert_eq!(m.num_voxels(), 6 * 27);
+        assert_tets_fill(&m, 1.0);
+    }
 }
 
 #[test]

@@ -48,7 +48,9 @@ pub const MAX_SPLIT_PASSES: usize = 8;
 /// √3/2.
 ///
 /// Output faces are numbered in face order, the pieces of a face together, and new
-/// vertices follow the old ones in sorted-edge order (bisection vertices last).
+/// vertices follow the old ones in sorted-edge order, pass after pass (should the
+/// bisection run, each bisected face keeps its slot and its second half is
+/// appended, and midpoints come last, in bisection order).
 ///
 /// Returns the mesh and `ori_face_indices`: per output face, its input face.
 /// Attributes: face rows copied from the source face; vertex rows of new vertices
