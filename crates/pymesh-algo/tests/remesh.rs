@@ -789,6 +789,21 @@ fn hex_to_tet_edge_cases_and_determinism() {
     )
     .unwrap();
     assert_eq!((e.num_voxels(), map.len()), (0, 0));
+    // A 2D quad mesh declaring hexes but holding none: its vertices pass through.
+    let q = Mesh {
+        vertex_per_voxel: 8,
+        ..box_mesh(2, false, 1, false)
+    };
+    let (e, _) = hex_to_tet(&q, false, 0).unwrap();
+    e.validate().unwrap();
+    assert_eq!((e.dim, e.num_vertices(), e.num_voxels()), (2, 4, 0));
+    let mut bad = hexes(1);
+    bad.dim = 2;
+    bad.vertices.truncate(16);
+    assert!(matches!(
+        hex_to_tet(&bad, false, 0),
+        Err(AlgoError::InvalidMesh(_))
+    ));
     assert!(matches!(
         hex_to_tet(&hexes(1), false, 30),
         Err(AlgoError::InvalidParameter {

@@ -257,11 +257,11 @@ pub fn hex_to_tet(
     }
     check_count("mesh", "vertices", (nv + nvx.means.len()) as u64)?;
     let mut out = Mesh {
-        dim: 3,
-        vertices: nvx.means.extend(&cur.vertices, 3),
+        dim: cur.dim,
+        vertices: nvx.means.extend(&cur.vertices, cur.dim),
         voxels: tets,
         vertex_per_voxel: 4,
-        ..Mesh::empty(3)
+        ..Mesh::empty(cur.dim)
     };
     nvx.means.carry_vertices(&cur, &mut out);
     set_boundary_faces(&mut out);

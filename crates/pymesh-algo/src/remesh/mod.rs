@@ -1,4 +1,4 @@
-//! Remeshing: refinement by subdivision ([`subdivide`]), by splitting long edges
+//! Remeshing: refinement by subdivision ([`subdivide()`]), by splitting long edges
 //! ([`split_long_edges`]), and conversions between element kinds ([`quad_to_tri`],
 //! [`hex_to_tet`], [`tet_to_hex`]).
 //!
