@@ -10,6 +10,7 @@ pub mod cleanup;
 pub mod generate;
 pub mod highlight;
 pub mod meshstat;
+pub mod remesh;
 
 /// Why an algorithm refused its input.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
