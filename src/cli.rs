@@ -97,6 +97,21 @@ pub enum Command {
     /// Collapse short edges, shortest first, keeping the surface manifold (and features).
     #[command(after_help = cc::COLLAPSE_AFTER)]
     Collapse(cc::CollapseArgs),
+    /// Split edges longer than a length until none is left.
+    #[command(after_help = cc::SPLIT_AFTER)]
+    Split(cc::SplitArgs),
+    /// Subdivide triangles 1-to-4, simple or Loop.
+    #[command(after_help = cc::SUBDIVIDE_AFTER)]
+    Subdivide(cc::SubdivideArgs),
+    /// Split quads into triangles.
+    #[command(after_help = cc::QUAD_TO_TRI_AFTER)]
+    QuadToTri(cc::QuadToTriArgs),
+    /// Split hexes into tets (6 or 24 per hex).
+    #[command(after_help = cc::HEX_TO_TET_AFTER)]
+    HexToTet(cc::HexToTetArgs),
+    /// Split tets into hexes (4 per tet).
+    #[command(after_help = cc::TET_TO_HEX_AFTER)]
+    TetToHex(cc::TetToHexArgs),
     /// Print a shell completion script (generates completions/).
     #[command(hide = true)]
     Completions(CompletionsArgs),

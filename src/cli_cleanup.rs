@@ -260,3 +260,117 @@ pub struct CollapseArgs {
     #[command(flatten)]
     pub io: MeshIo,
 }
+
+pub const SPLIT_AFTER: &str = "\
+Splits every edge longer than --max-edge-length into equal pieces shared by its faces and
+re-triangulates the faces around it without interior vertices, until no edge is longer
+(PyMesh's split_long_edges / refine_mesh.py). Faces without a long edge are kept as they are;
+a closed manifold stays closed and manifold. New vertices interpolate vertex attributes;
+faces copy their source's. Report: num_input_faces, num_output_faces (and ori_face_index with
+--maps).
+
+Examples:
+  pymesh split part.obj -o fine.obj --max-edge-length 0.05";
+
+/// Options of `split`.
+#[derive(Debug, Args)]
+pub struct SplitArgs {
+    /// Longest edge allowed.
+    #[arg(long, short = 'l', value_name = "L")]
+    pub max_edge_length: f64,
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}
+
+/// Subdivision scheme.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SubdivisionArg {
+    /// Midpoints; old vertices stay (PyMesh's "simple").
+    Simple,
+    /// Loop 1987 with crease rules on boundary and non-manifold edges.
+    Loop,
+}
+
+pub const SUBDIVIDE_AFTER: &str = "\
+Each order splits every triangle into 4 through its edge midpoints (PyMesh's subdivide):
+--method simple keeps the points on the input; --method loop smooths (Loop 1987: Loop's beta
+for even vertices, 3/8-1/8 for odd; boundary and non-manifold edges are creases with the
+1/8-3/4-1/8 rule, vertices with other than two crease edges stay). Face f's children are
+4f..4f+3; vertex attributes interpolate linearly, face attributes copy; voxels are dropped.
+
+Examples:
+  pymesh subdivide ball.ply -o fine.ply --order 2
+  pymesh subdivide cage.obj -o smooth.obj --method loop --order 3";
+
+/// Options of `subdivide`.
+#[derive(Debug, Args)]
+pub struct SubdivideArgs {
+    /// Scheme.
+    #[arg(long, value_enum, default_value = "simple")]
+    pub method: SubdivisionArg,
+    /// Number of 1-to-4 steps.
+    #[arg(long, default_value_t = 1, value_name = "N")]
+    pub order: usize,
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}
+
+pub const QUAD_TO_TRI_AFTER: &str = "\
+Splits each quad along its diagonal (corner 0 to 2), or with --keep-symmetry into 4 triangles
+around its centroid (PyMesh's quad_to_tri.py). Triangles pass through; face attributes copy.
+
+Examples:
+  pymesh quad-to-tri quads.obj -o tris.obj
+  pymesh quad-to-tri quads.obj -o tris.obj --keep-symmetry";
+
+/// Options of `quad-to-tri`.
+#[derive(Debug, Args)]
+pub struct QuadToTriArgs {
+    /// Four triangles per quad around a new centre vertex.
+    #[arg(long, short = 's')]
+    pub keep_symmetry: bool,
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}
+
+pub const HEX_TO_TET_AFTER: &str = "\
+Splits hexes into tets (PyMesh's hex_to_tet): --subdiv-order N first splits each hex into 8^N;
+then 6 tets per hex (conforming between neighbours: every quad is cut along the diagonal
+through its smallest-index vertex), or 24 with --keep-symmetry (face and cell centres). The
+faces are the new boundary; voxel attributes copy, vertex attributes interpolate.
+
+Examples:
+  pymesh hex-to-tet hexes.msh -o tets.msh
+  pymesh hex-to-tet hexes.msh -o tets.msh --keep-symmetry --subdiv-order 1";
+
+/// Options of `hex-to-tet`.
+#[derive(Debug, Args)]
+pub struct HexToTetArgs {
+    /// 24 tets per hex around face and cell centres.
+    #[arg(long, short = 's')]
+    pub keep_symmetry: bool,
+    /// Split each hex into 8 this many times first.
+    #[arg(long, default_value_t = 0, value_name = "N")]
+    pub subdiv_order: usize,
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}
+
+pub const TET_TO_HEX_AFTER: &str = "\
+Splits each tet into 4 hexes through its edge midpoints, face centroids and centroid
+(PyMesh's tet_to_hex.py), shared between neighbours; the faces are the boundary quads.
+
+Examples:
+  pymesh tet-to-hex brain.1.node -o brain_hex.msh";
+
+/// Options of `tet-to-hex`.
+#[derive(Debug, Args)]
+pub struct TetToHexArgs {
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}

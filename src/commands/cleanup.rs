@@ -477,3 +477,84 @@ pub fn collapse(g: &Global, a: CollapseArgs) -> Result<Status> {
         })
     })
 }
+
+/// The counts of an operation that maps each output element to an input one.
+fn element_map_outcome(
+    input: &Mesh,
+    mesh: Mesh,
+    map: Vec<u32>,
+    name: &str,
+    volume: bool,
+) -> Outcome {
+    let (n_in, n_out) = if volume {
+        (input.num_voxels(), mesh.num_voxels())
+    } else {
+        (input.num_faces(), mesh.num_faces())
+    };
+    let what = if volume { "voxels" } else { "faces" };
+    Outcome {
+        info: info(&[
+            (&format!("num_input_{what}"), json!(n_in)),
+            (&format!("num_output_{what}"), json!(n_out)),
+        ]),
+        mesh,
+        maps: info(&[(name, json!(map))]),
+    }
+}
+
+pub fn split(g: &Global, a: SplitArgs) -> Result<Status> {
+    let l = a.max_edge_length;
+    run_op(g, "split", &a.io, |m| {
+        let (mesh, map) = pymesh_algo::remesh::split_long_edges(m, l)?;
+        let mut o = element_map_outcome(m, mesh, map, "ori_face_index", false);
+        o.info.insert("max_edge_length".into(), json!(l));
+        Ok(o)
+    })
+}
+
+pub fn subdivide(g: &Global, a: SubdivideArgs) -> Result<Status> {
+    use pymesh_algo::remesh::SubdivisionMethod;
+    let (method, name) = match a.method {
+        SubdivisionArg::Simple => (SubdivisionMethod::Simple, "simple"),
+        SubdivisionArg::Loop => (SubdivisionMethod::Loop, "loop"),
+    };
+    let order = a.order;
+    run_op(g, "subdivide", &a.io, |m| {
+        let (mesh, map) = pymesh_algo::remesh::subdivide(m, order, method)?;
+        let mut o = element_map_outcome(m, mesh, map, "ori_face_index", false);
+        o.info.insert("method".into(), json!(name));
+        o.info.insert("order".into(), json!(order));
+        Ok(o)
+    })
+}
+
+pub fn quad_to_tri(g: &Global, a: QuadToTriArgs) -> Result<Status> {
+    let sym = a.keep_symmetry;
+    run_op(g, "quad-to-tri", &a.io, |m| {
+        let (mesh, map) = pymesh_algo::remesh::quad_to_tri(m, sym)?;
+        Ok(element_map_outcome(m, mesh, map, "ori_face_index", false))
+    })
+}
+
+pub fn hex_to_tet(g: &Global, a: HexToTetArgs) -> Result<Status> {
+    let (sym, order) = (a.keep_symmetry, a.subdiv_order);
+    run_op(g, "hex-to-tet", &a.io, |m| {
+        anyhow::ensure!(
+            m.num_voxels() > 0,
+            "the mesh has no voxels (hex-to-tet splits hexes)"
+        );
+        let (mesh, map) = pymesh_algo::remesh::hex_to_tet(m, sym, order)?;
+        Ok(element_map_outcome(m, mesh, map, "ori_voxel_index", true))
+    })
+}
+
+pub fn tet_to_hex(g: &Global, a: TetToHexArgs) -> Result<Status> {
+    run_op(g, "tet-to-hex", &a.io, |m| {
+        anyhow::ensure!(
+            m.num_voxels() > 0,
+            "the mesh has no voxels (tet-to-hex splits tets)"
+        );
+        let (mesh, map) = pymesh_algo::remesh::tet_to_hex(m)?;
+        Ok(element_map_outcome(m, mesh, map, "ori_voxel_index", true))
+    })
+}

@@ -40,6 +40,11 @@ pub fn run(cli: Cli) -> Result<Status> {
         Command::TetBoundary(args) => cleanup::tet_boundary(g, args),
         Command::Transform(args) => cleanup::transform(g, args),
         Command::Collapse(args) => cleanup::collapse(g, args),
+        Command::Split(args) => cleanup::split(g, args),
+        Command::Subdivide(args) => cleanup::subdivide(g, args),
+        Command::QuadToTri(args) => cleanup::quad_to_tri(g, args),
+        Command::HexToTet(args) => cleanup::hex_to_tet(g, args),
+        Command::TetToHex(args) => cleanup::tet_to_hex(g, args),
         Command::Completions(args) => generated::completions(args),
         Command::Man(args) => generated::man(args),
     }

@@ -385,3 +385,106 @@ fn collapse_preserves_the_features_of_fandisk() {
     let c = pymesh_core::topology::surface_checks(&out);
     assert!(c.closed && c.edge_manifold && c.vertex_manifold);
 }
+
+#[test]
+fn element_conversions_and_refinement() {
+    let d = tmp();
+    let hex = d.path().join("hex.msh");
+    ok(&["generate", "box", "--using-simplex", "false", "-o", s(&hex)]);
+    let tets = d.path().join("tets.msh");
+    let r = report(&["hex-to-tet", s(&hex), "-o", s(&tets), "--keep-symmetry"]);
+    assert_eq!(r["num_output_voxels"], 24);
+    let r = report(&["hex-to-tet", s(&hex), "-o", s(&tets)]);
+    assert_eq!(r["num_output_voxels"], 6);
+    let m = read(&tets);
+    assert!(
+        pymesh_core::volume::tet_orientations(&m)
+            .iter()
+            .all(|&o| o > 0)
+    );
+    let back = d.path().join("back.msh");
+    let r = report(&["tet-to-hex", s(&tets), "-o", s(&back)]);
+    assert_eq!(r["num_output_voxels"], 24);
+
+    let quads = d.path().join("q.obj");
+    ok(&[
+        "generate",
+        "box",
+        "--box-min",
+        "0",
+        "0",
+        "--box-max",
+        "1",
+        "1",
+        "--using-simplex",
+        "false",
+        "-o",
+        s(&quads),
+    ]);
+    let tris = d.path().join("t.obj");
+    let r = report(&["quad-to-tri", s(&quads), "-o", s(&tris), "--keep-symmetry"]);
+    assert_eq!(
+        (
+            r["num_input_faces"].as_u64(),
+            r["num_output_faces"].as_u64()
+        ),
+        (Some(1), Some(4))
+    );
+
+    let ball = d.path().join("ball.ply");
+    ok(&[
+        "generate",
+        "icosphere",
+        "--refinement-order",
+        "1",
+        "-o",
+        s(&ball),
+    ]);
+    let fine = d.path().join("fine.ply");
+    let r = report(&[
+        "subdivide",
+        s(&ball),
+        "-o",
+        s(&fine),
+        "--order",
+        "2",
+        "--method",
+        "loop",
+    ]);
+    assert_eq!(r["num_output_faces"], 80 * 16);
+    let c = pymesh_core::topology::surface_checks(&read(&fine));
+    assert!(c.closed && c.edge_manifold && c.oriented);
+    let r = report(&[
+        "split",
+        s(&ball),
+        "-o",
+        s(&fine),
+        "--max-edge-length",
+        "0.2",
+    ]);
+    assert!(r["num_output_faces"].as_u64().unwrap() > 80);
+    let m = read(&fine);
+    let p = |v: u32| &m.vertices[3 * v as usize..3 * v as usize + 3];
+    for f in m.faces.chunks_exact(3) {
+        for j in 0..3 {
+            let (a, b) = (p(f[j]), p(f[(j + 1) % 3]));
+            let l = a
+                .iter()
+                .zip(b)
+                .map(|(x, y)| (x - y) * (x - y))
+                .sum::<f64>()
+                .sqrt();
+            assert!(l <= 0.2 * (1.0 + 1e-12), "edge {l}");
+        }
+    }
+    let out = pymesh()
+        .args(["tet-to-hex", s(&ball), "-o", s(&back)])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let out = pymesh()
+        .args(["split", s(&ball), "-o", s(&fine), "--max-edge-length", "-1"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+}

@@ -26,6 +26,11 @@ const COMMANDS: &[&[&str]] = &[
     &["tet-boundary"],
     &["transform"],
     &["collapse"],
+    &["split"],
+    &["subdivide"],
+    &["quad-to-tri"],
+    &["hex-to-tet"],
+    &["tet-to-hex"],
     &["completions"],
     &["man"],
 ];
