@@ -18,11 +18,11 @@ use crate::io_plan::{LoadedData, OutputPlan, kind_name, read_data};
 use crate::report::{envelope, output_entry, read_entry, write_report};
 
 /// What an operation gives back: the mesh, its info (counts) and its index maps
-/// (only reported with --maps).
+/// (only turned into JSON with --maps: a map has one entry per element).
 pub(crate) struct Outcome {
     pub mesh: Mesh,
     pub info: Map<String, Value>,
-    pub maps: Map<String, Value>,
+    pub maps: Vec<(&'static str, Vec<u32>)>,
 }
 
 /// Reads a mesh (refusing files that hold something else).
@@ -98,7 +98,9 @@ pub(crate) fn run_op(
         counts(&outcome.mesh, &mut fields);
         fields.insert("dropped".into(), json!(dropped));
         if io.maps {
-            fields.extend(outcome.maps);
+            for (name, map) in outcome.maps {
+                fields.insert(name.into(), json!(map));
+            }
         }
         if io.out.timings {
             fields.insert(
@@ -166,7 +168,7 @@ pub fn remove_isolated(g: &Global, a: RemoveIsolatedArgs) -> Result<Status> {
         Ok(Outcome {
             mesh,
             info: info(&[("num_vertex_removed", json!(i.num_vertex_removed))]),
-            maps: info(&[("ori_vertex_index", json!(i.ori_vertex_index))]),
+            maps: vec![("ori_vertex_index", i.ori_vertex_index)],
         })
     })
 }
@@ -193,7 +195,7 @@ pub fn remove_duplicated_vertices(g: &Global, a: RemoveDuplicatedVerticesArgs) -
         Ok(Outcome {
             mesh,
             info: info(&[("num_vertex_merged", json!(i.num_vertex_merged))]),
-            maps: info(&[("index_map", json!(i.index_map))]),
+            maps: vec![("index_map", i.index_map)],
         })
     })
 }
@@ -205,7 +207,7 @@ pub fn remove_duplicated_faces(g: &Global, a: RemoveDuplicatedFacesArgs) -> Resu
         Ok(Outcome {
             info: info(&[("num_face_removed", json!(m.num_faces() - mesh.num_faces()))]),
             mesh,
-            maps: info(&[("ori_face_index", json!(i.ori_face_index))]),
+            maps: vec![("ori_face_index", i.ori_face_index)],
         })
     })
 }
@@ -229,7 +231,7 @@ pub fn submesh(g: &Global, a: SubmeshArgs) -> Result<Status> {
                 ),
                 ("rings", json!(rings)),
             ]),
-            maps: info(&[(key, json!(i.ori_elem_index)), ("ring", json!(i.ring))]),
+            maps: vec![(key, i.ori_elem_index), ("ring", i.ring)],
         })
     })
 }
@@ -240,7 +242,7 @@ pub fn tet_boundary(g: &Global, a: TetBoundaryArgs) -> Result<Status> {
         Ok(Outcome {
             mesh,
             info: info(&[("num_vertex_removed", json!(i.num_vertex_removed))]),
-            maps: info(&[("ori_vertex_index", json!(i.ori_vertex_index))]),
+            maps: vec![("ori_vertex_index", i.ori_vertex_index)],
         })
     })
 }
@@ -313,7 +315,7 @@ pub fn transform(g: &Global, a: TransformArgs) -> Result<Status> {
         Ok(Outcome {
             mesh,
             info: fields,
-            maps: Map::new(),
+            maps: Vec::new(),
         })
     })
 }
@@ -351,7 +353,7 @@ pub fn separate(g: &Global, a: SeparateArgs) -> Result<Status> {
             Ok(Outcome {
                 mesh,
                 info: info(&[("num_components", json!(n))]),
-                maps: Map::new(),
+                maps: Vec::new(),
             })
         });
     }
@@ -473,7 +475,7 @@ pub fn collapse(g: &Global, a: CollapseArgs) -> Result<Status> {
                     json!(i.num_degenerate_faces_removed),
                 ),
             ]),
-            maps: info(&[("face_sources", json!(i.face_sources))]),
+            maps: vec![("face_sources", i.face_sources)],
         })
     })
 }
@@ -483,7 +485,7 @@ fn element_map_outcome(
     input: &Mesh,
     mesh: Mesh,
     map: Vec<u32>,
-    name: &str,
+    name: &'static str,
     volume: bool,
 ) -> Outcome {
     let (n_in, n_out) = if volume {
@@ -498,7 +500,7 @@ fn element_map_outcome(
             (&format!("num_output_{what}"), json!(n_out)),
         ]),
         mesh,
-        maps: info(&[(name, json!(map))]),
+        maps: vec![(name, map)],
     }
 }
 

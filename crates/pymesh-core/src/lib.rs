@@ -22,6 +22,7 @@ pub mod progress;
 pub mod stats;
 pub mod topology;
 pub mod volume;
+pub mod weld;
 
 pub use attribute::{Attribute, Domain};
 pub use data::{Facet, Matrix, Plc, Region, WireNetwork};

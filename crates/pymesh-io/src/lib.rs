@@ -38,7 +38,6 @@ mod poly;
 mod stl;
 mod tetgen;
 mod text;
-mod weld;
 mod wire;
 
 pub use error::IoError;

@@ -24,8 +24,8 @@ use rayon::prelude::*;
 use crate::error::{IoError, quote};
 use crate::obj::write_num;
 use crate::text::{Lexer, number, parse_f32, strip_bom};
-use crate::weld::{Corners, Key, key, weld};
 use crate::{ReadInfo, ReadOptions, WriteOptions};
+use pymesh_core::weld::{Corners, Key, key, weld};
 
 const HEADER: usize = 84;
 const RECORD: usize = 50;
@@ -62,14 +62,18 @@ pub(crate) fn looks_ascii(b: &[u8]) -> bool {
 }
 
 /// Welded corners: the mesh and what the report says about it.
-fn welded(keys: &(impl Corners + ?Sized), info: &mut ReadInfo) -> Result<Mesh, IoError> {
+fn welded(keys: &(impl Corners<Key> + ?Sized), info: &mut ReadInfo) -> Result<Mesh, IoError> {
     let corners = keys.len();
     if corners > u32::MAX as usize {
         return Err(IoError::malformed(format!(
             "{corners} corners: more than 32-bit vertex ids can index"
         )));
     }
-    let (vertices, faces) = weld(keys);
+    let (positions, faces) = weld(keys);
+    let vertices: Vec<f64> = positions
+        .iter()
+        .flat_map(|k| k.map(|b| f64::from(f32::from_bits(b))))
+        .collect();
     info.num_input_faces = corners / 3;
     if corners > 0 {
         info.face_arities.insert(3, corners / 3);
@@ -159,7 +163,7 @@ fn read_binary(b: &[u8], info: &mut ReadInfo) -> Result<Mesh, IoError> {
 /// The corners of binary STL records, read where they lie.
 struct BinaryCorners<'a>(&'a [u8]);
 
-impl Corners for BinaryCorners<'_> {
+impl Corners<Key> for BinaryCorners<'_> {
     fn len(&self) -> usize {
         self.0.len() / RECORD * 3
     }

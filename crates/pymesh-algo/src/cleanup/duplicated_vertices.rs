@@ -4,6 +4,7 @@
 use std::collections::HashMap;
 
 use pymesh_core::Mesh;
+use pymesh_core::weld::{key64, weld};
 use rayon::prelude::*;
 
 use super::{from_raw, like};
@@ -59,30 +60,13 @@ pub fn remove_duplicated_vertices(
             return Err(invalid("importance", format!("vertex {i} has {}", imp[i])));
         }
     }
-    // keep[v]: the vertex whose place v takes.
-    let keep = if tol == 0.0 {
+    // index_map: the output vertex of each input vertex, numbered by the smallest
+    // input index of each group; kept: the input vertex each output vertex copies.
+    let (index_map, kept) = if tol == 0.0 {
         exact_groups(mesh, importance)
     } else {
-        grid_groups(mesh, tol, importance)
+        number_groups(&grid_groups(mesh, tol, importance))
     };
-    // Output order: by the smallest member of each group.
-    let mut first = vec![u32::MAX; nv];
-    for (v, &k) in keep.iter().enumerate() {
-        if first[k as usize] == u32::MAX {
-            first[k as usize] = v as u32;
-        }
-    }
-    let mut order: Vec<(u32, u32)> = (0..nv)
-        .filter(|&v| keep[v] as usize == v)
-        .map(|v| (first[v], v as u32))
-        .collect();
-    order.sort_unstable();
-    let mut out_index = vec![0u32; nv];
-    let kept: Vec<u32> = order.iter().map(|&(_, k)| k).collect();
-    for (j, &k) in kept.iter().enumerate() {
-        out_index[k as usize] = j as u32;
-    }
-    let index_map: Vec<u32> = (0..nv).map(|v| out_index[keep[v] as usize]).collect();
     let d = mesh.dim;
     let mut out = like(mesh);
     out.vertices = kept
@@ -133,106 +117,154 @@ fn before(importance: Option<&[f64]>, a: u32, b: u32) -> bool {
     }
 }
 
-/// Coordinates as bits, −0 folded onto +0, zero-padded to three.
-fn key(mesh: &Mesh, v: usize) -> [u64; 3] {
+/// Bitwise-equal positions: the parallel exact weld (ids by first appearance, which
+/// is the smallest index of each group), each group keeping its first vertex in
+/// visiting order.
+fn exact_groups(mesh: &Mesh, importance: Option<&[f64]>) -> (Vec<u32>, Vec<u32>) {
+    let nv = mesh.num_vertices();
     let d = mesh.dim;
-    let mut k = [0u64; 3];
-    for (slot, &x) in k.iter_mut().zip(&mesh.vertices[v * d..(v + 1) * d]) {
-        *slot = (x + 0.0).to_bits();
+    let keys: Vec<[u64; 3]> = (0..nv)
+        .into_par_iter()
+        .map(|v| {
+            let p = &mesh.vertices[v * d..(v + 1) * d];
+            key64([p[0], p[1], if d == 3 { p[2] } else { 0.0 }])
+        })
+        .collect();
+    let (unique, index_map) = weld(&keys[..]);
+    drop(keys);
+    let mut kept = vec![u32::MAX; unique.len()];
+    for (v, &g) in index_map.iter().enumerate() {
+        let best = &mut kept[g as usize];
+        if *best == u32::MAX || before(importance, v as u32, *best) {
+            *best = v as u32;
+        }
     }
-    k
+    (index_map, kept)
 }
 
-/// Groups of bitwise-equal positions: sorted by (position, index) in parallel;
-/// each run keeps its first vertex in visiting order.
-fn exact_groups(mesh: &Mesh, importance: Option<&[f64]>) -> Vec<u32> {
-    let nv = mesh.num_vertices();
-    let mut sorted: Vec<([u64; 3], u32)> = (0..nv)
+/// From `keep` (the vertex whose place each vertex takes) to the output numbering:
+/// groups ordered by their smallest member.
+fn number_groups(keep: &[u32]) -> (Vec<u32>, Vec<u32>) {
+    let nv = keep.len();
+    let mut first = vec![u32::MAX; nv];
+    for (v, &k) in keep.iter().enumerate() {
+        if first[k as usize] == u32::MAX {
+            first[k as usize] = v as u32;
+        }
+    }
+    let mut order: Vec<(u32, u32)> = (0..nv)
+        .filter(|&v| keep[v] as usize == v)
+        .map(|v| (first[v], v as u32))
+        .collect();
+    order.sort_unstable();
+    let mut out_index = vec![0u32; nv];
+    let kept: Vec<u32> = order.iter().map(|&(_, k)| k).collect();
+    for (j, &k) in kept.iter().enumerate() {
+        out_index[k as usize] = j as u32;
+    }
+    let index_map = (0..nv).map(|v| out_index[keep[v] as usize]).collect();
+    (index_map, kept)
+}
+
+/// Greedy clustering within `tol` (see [`remove_duplicated_vertices`]); returns
+/// `keep`, the vertex whose place each vertex takes.
+///
+/// Exact duplicates are welded first (the first visited member of a group is the
+/// one that absorbs, and what it absorbs depends only on its position, so
+/// clustering the distinct positions gives the same groups). The distinct
+/// positions go into a hash grid of cells at least 2·tol wide; each position's
+/// candidates are the cells its tol-box touches (with a margin for the rounding
+/// of x / cell), found in parallel; the greedy pass then runs over the (few)
+/// candidate pairs in visiting order.
+fn grid_groups(mesh: &Mesh, tol: f64, importance: Option<&[f64]>) -> Vec<u32> {
+    let (index_map, best) = exact_groups(mesh, importance);
+    let n = best.len();
+    let d = mesh.dim;
+    let pos = |u: usize| -> [f64; 3] {
+        let v = best[u] as usize;
+        let p = &mesh.vertices[v * d..(v + 1) * d];
+        [p[0], p[1], if d == 3 { p[2] } else { 0.0 }]
+    };
+    let m = mesh.vertices.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    // Cells of at least 2·tol, and large enough that x / cell keeps 2^-5 of a cell
+    // in precision everywhere (|x| / cell <= 2^46).
+    let cell = (2.0 * tol).max(m * 2f64.powi(-46)).max(f64::MIN_POSITIVE);
+    let slop = cell / 16.0;
+    let cell_of = |x: f64| (x / cell).floor() as i64;
+    let mut sorted: Vec<([i64; 3], u32)> = (0..n)
         .into_par_iter()
-        .map(|v| (key(mesh, v), v as u32))
+        .map(|u| (pos(u).map(cell_of), u as u32))
         .collect();
     sorted.par_sort_unstable();
-    let mut keep = vec![0u32; nv];
+    let mut runs: HashMap<[i64; 3], (u32, u32)> = HashMap::with_capacity(n);
     let mut start = 0;
-    while start < sorted.len() {
+    while start < n {
         let mut end = start + 1;
-        while end < sorted.len() && sorted[end].0 == sorted[start].0 {
+        while end < n && sorted[end].0 == sorted[start].0 {
             end += 1;
         }
-        let run = &sorted[start..end];
-        let mut best = run[0].1;
-        for &(_, v) in &run[1..] {
-            if before(importance, v, best) {
-                best = v;
-            }
-        }
-        for &(_, v) in run {
-            keep[v as usize] = best;
-        }
+        runs.insert(sorted[start].0, (start as u32, end as u32));
         start = end;
     }
-    keep
-}
-
-/// Greedy clustering within `tol` over a hash grid (see [`remove_duplicated_vertices`]).
-fn grid_groups(mesh: &Mesh, tol: f64, importance: Option<&[f64]>) -> Vec<u32> {
-    let (nv, d) = (mesh.num_vertices(), mesh.dim);
-    // Slightly larger cells, so that rounding in x / cell never puts two points
-    // within tol more than one cell apart.
-    let cell = tol * (1.0 + 1e-6);
-    let cell_of = |v: usize| -> [i64; 3] {
-        let mut c = [0i64; 3];
-        for (slot, &x) in c.iter_mut().zip(&mesh.vertices[v * d..(v + 1) * d]) {
-            // `as` saturates: far-out cells merge, which only adds candidates.
-            *slot = (x / cell).floor() as i64;
-        }
-        c
-    };
-    let mut grid: HashMap<[i64; 3], Vec<u32>> = HashMap::new();
-    for v in 0..nv {
-        grid.entry(cell_of(v)).or_default().push(v as u32);
-    }
-    let mut visit: Vec<u32> = (0..nv as u32).collect();
-    if let Some(imp) = importance {
-        visit.sort_by(|&a, &b| imp[b as usize].total_cmp(&imp[a as usize]).then(a.cmp(&b)));
-    }
-    let p = |v: usize| &mesh.vertices[v * d..(v + 1) * d];
     let tol2 = tol * tol;
-    let mut keep = vec![u32::MAX; nv];
-    let offsets: &[i64] = if d == 2 { &[0] } else { &[-1, 0, 1] };
-    for &v in &visit {
-        if keep[v as usize] != u32::MAX {
-            continue;
-        }
-        keep[v as usize] = v;
-        let c = cell_of(v as usize);
-        for dx in [-1i64, 0, 1] {
-            for dy in [-1i64, 0, 1] {
-                for &dz in offsets {
-                    let n = [
-                        c[0].saturating_add(dx),
-                        c[1].saturating_add(dy),
-                        c[2].saturating_add(dz),
-                    ];
-                    let Some(members) = grid.get(&n) else {
-                        continue;
-                    };
-                    for &u in members {
-                        if keep[u as usize] != u32::MAX {
+    // Candidate pairs (u, w): w within tol of u, both distinct positions.
+    let near: Vec<Vec<u32>> = (0..n)
+        .into_par_iter()
+        .map(|u| {
+            let p = pos(u);
+            let lo = p.map(|x| cell_of(x - tol - slop));
+            let hi = p.map(|x| cell_of(x + tol + slop));
+            let mut out = Vec::new();
+            for cx in lo[0]..=hi[0] {
+                for cy in lo[1]..=hi[1] {
+                    for cz in lo[2]..=hi[2] {
+                        let Some(&(a, b)) = runs.get(&[cx, cy, cz]) else {
                             continue;
-                        }
-                        let dist2: f64 = p(u as usize)
-                            .iter()
-                            .zip(p(v as usize))
-                            .map(|(a, b)| (a - b) * (a - b))
-                            .sum();
-                        if dist2 <= tol2 {
-                            keep[u as usize] = v;
+                        };
+                        for &(_, w) in &sorted[a as usize..b as usize] {
+                            if w as usize == u {
+                                continue;
+                            }
+                            let q = pos(w as usize);
+                            let d2: f64 = (0..3).map(|k| (p[k] - q[k]) * (p[k] - q[k])).sum();
+                            if d2 <= tol2 {
+                                out.push(w);
+                            }
                         }
                     }
                 }
             }
+            out.sort_unstable();
+            out
+        })
+        .collect();
+    drop(runs);
+    drop(sorted);
+    // Greedy pass over the distinct positions in visiting order (by their best
+    // member).
+    let mut visit: Vec<u32> = (0..n as u32).collect();
+    if let Some(imp) = importance {
+        visit.par_sort_unstable_by(|&a, &b| {
+            let (va, vb) = (best[a as usize], best[b as usize]);
+            imp[vb as usize]
+                .total_cmp(&imp[va as usize])
+                .then(va.cmp(&vb))
+        });
+    }
+    let mut owner = vec![u32::MAX; n];
+    for &u in &visit {
+        if owner[u as usize] != u32::MAX {
+            continue;
+        }
+        owner[u as usize] = u;
+        for &w in &near[u as usize] {
+            if owner[w as usize] == u32::MAX {
+                owner[w as usize] = u;
+            }
         }
     }
-    keep
+    index_map
+        .iter()
+        .map(|&g| best[owner[g as usize] as usize])
+        .collect()
 }

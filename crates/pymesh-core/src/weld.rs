@@ -1,9 +1,10 @@
-//! Exact-position welding of `f32` corners (STL), in parallel and deterministically.
+//! Exact-position welding, in parallel and deterministically: STL's `f32` corners
+//! (the reader) and `f64` vertices (`remove_duplicated_vertices` with tol 0).
 //!
-//! A corner's key is the bit pattern of its three `f32`s (-0.0 taken as +0.0, so equal
-//! positions get equal keys). Vertex ids follow the first appearance of each position,
-//! as every STL reader that welds does; the result depends neither on the thread
-//! count nor on the hash seed.
+//! A corner's key is the bit pattern of its coordinates (-0.0 taken as +0.0, so equal
+//! positions get equal keys): [`key`] for `f32`, [`key64`] for `f64`. Ids follow the
+//! first appearance of each position, as every STL reader that welds does; the result
+//! depends neither on the thread count nor on the hash seed.
 //!
 //! One hash table over every corner misses the cache on nearly every probe, so the
 //! corners are split by the top bits of their hash into groups of a few ten thousand
@@ -15,12 +16,45 @@
 
 use rayon::prelude::*;
 
-/// A corner's key: the bits of its `x`, `y`, `z`.
-pub(crate) type Key = [u32; 3];
+/// A position's key: the bits of its coordinates, hashed through three words.
+pub trait WeldKey: Copy + Eq + Default + Send + Sync {
+    /// The key as three 64-bit words (for hashing).
+    fn words(&self) -> [u64; 3];
+}
 
-/// The key of a position (-0.0 + 0.0 == +0.0).
+/// The key of an `f32` position: the bits of its `x`, `y`, `z`.
+pub type Key = [u32; 3];
+
+/// The key of an `f64` position.
+pub type Key64 = [u64; 3];
+
+impl WeldKey for Key {
+    #[inline]
+    fn words(&self) -> [u64; 3] {
+        [
+            u64::from(self[0]) | (u64::from(self[1]) << 32),
+            u64::from(self[2]),
+            0,
+        ]
+    }
+}
+
+impl WeldKey for Key64 {
+    #[inline]
+    fn words(&self) -> [u64; 3] {
+        *self
+    }
+}
+
+/// The key of an `f32` position (-0.0 + 0.0 == +0.0).
 #[inline]
-pub(crate) fn key(p: [f32; 3]) -> Key {
+pub fn key(p: [f32; 3]) -> Key {
+    p.map(|c| (c + 0.0).to_bits())
+}
+
+/// The key of an `f64` position (-0.0 + 0.0 == +0.0).
+#[inline]
+pub fn key64(p: [f64; 3]) -> Key64 {
     p.map(|c| (c + 0.0).to_bits())
 }
 
@@ -49,24 +83,35 @@ impl Hasher {
     }
 
     #[inline]
-    fn hash(self, k: &Key) -> u64 {
-        let a = u64::from(k[0]) | (u64::from(k[1]) << 32);
-        let h = fold_mul(a ^ self.0, 0x9E37_79B9_7F4A_7C15 ^ u64::from(k[2]));
-        fold_mul(h ^ u64::from(k[2]), 0xD6E8_FEB8_6659_FD93)
+    fn hash<K: WeldKey>(self, k: &K) -> u64 {
+        let [a, b, c] = k.words();
+        let h = fold_mul(a ^ self.0, 0x9E37_79B9_7F4A_7C15 ^ b);
+        let h = fold_mul(h ^ b, 0xD6E8_FEB8_6659_FD93 ^ c);
+        if c == 0 {
+            h
+        } else {
+            fold_mul(h ^ c, 0x9E37_79B9_7F4A_7C15)
+        }
     }
 }
 
 /// The corners to weld: their number and the key of each (any order of access).
-pub(crate) trait Corners: Sync {
+pub trait Corners<K: WeldKey>: Sync {
+    /// Number of corners.
     fn len(&self) -> usize;
-    fn key(&self, c: usize) -> Key;
+    /// Whether there are none.
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+    /// Key of corner `c`.
+    fn key(&self, c: usize) -> K;
 }
 
-impl Corners for [Key] {
+impl<K: WeldKey> Corners<K> for [K] {
     fn len(&self) -> usize {
-        <[Key]>::len(self)
+        <[K]>::len(self)
     }
-    fn key(&self, c: usize) -> Key {
+    fn key(&self, c: usize) -> K {
         self[c]
     }
 }
@@ -82,17 +127,18 @@ fn split_lengths<T>(mut v: &mut [T], lens: impl Iterator<Item = usize>) -> Vec<&
     out
 }
 
-/// Welds the corners of [`Corners`]: `(vertices #V×3 as f64, one vertex id per corner)`.
+/// Welds the corners of [`Corners`]: `(the distinct keys in id order, one id per
+/// corner)`; ids number the distinct positions by their first corner.
 ///
 /// Files put neighbouring triangles near each other, so chunks of consecutive corners
 /// are welded first, each with a table that stays in the cache; the keys unique
 /// within each chunk, concatenated in chunk order, keep the first-appearance order,
 /// and only they go through the grouped weld, usually a third of the corners.
-pub(crate) fn weld(corners: &(impl Corners + ?Sized)) -> (Vec<f64>, Vec<u32>) {
+pub fn weld<K: WeldKey>(corners: &(impl Corners<K> + ?Sized)) -> (Vec<K>, Vec<u32>) {
     let n = corners.len();
     let hasher = Hasher::new();
     let mut faces = vec![0u32; n];
-    let locals: Vec<Vec<Key>> = faces
+    let locals: Vec<Vec<K>> = faces
         .par_chunks_mut(LOCAL)
         .enumerate()
         .map_init(Vec::new, |table, (k, out)| {
@@ -109,7 +155,7 @@ pub(crate) fn weld(corners: &(impl Corners + ?Sized)) -> (Vec<f64>, Vec<u32>) {
         offsets.push(total);
         total += l.len();
     }
-    let uniq: Vec<Key> = locals.concat();
+    let uniq: Vec<K> = locals.concat();
     drop(locals);
     let (vertices, ids) = weld_grouped(&uniq[..], hasher);
     drop(uniq);
@@ -129,19 +175,17 @@ const LOCAL: usize = 3 << 14;
 
 /// An open-addressing table of keys, ids in insertion order, grown when half full.
 /// A slot holds its key beside its id, so a probe costs one cache miss, not two.
-struct Table<'a> {
-    slots: &'a mut Vec<(Key, u32)>,
-    keys: Vec<Key>,
+struct Table<'a, K> {
+    slots: &'a mut Vec<(K, u32)>,
+    keys: Vec<K>,
 }
 
-const EMPTY: ([u32; 3], u32) = ([0; 3], u32::MAX);
-
-impl<'a> Table<'a> {
+impl<'a, K: WeldKey> Table<'a, K> {
     /// A table expecting about `expect` distinct keys, on reused `slots`.
-    fn new(slots: &'a mut Vec<(Key, u32)>, expect: usize) -> Self {
+    fn new(slots: &'a mut Vec<(K, u32)>, expect: usize) -> Self {
         let size = (2 * expect).next_power_of_two().max(64);
         slots.clear();
-        slots.resize(size, EMPTY);
+        slots.resize(size, (K::default(), u32::MAX));
         Table {
             slots,
             keys: Vec::with_capacity(expect),
@@ -150,7 +194,7 @@ impl<'a> Table<'a> {
 
     /// The id of `k` and whether it is new.
     #[inline]
-    fn id(&mut self, k: Key, hasher: Hasher) -> (u32, bool) {
+    fn id(&mut self, k: K, hasher: Hasher) -> (u32, bool) {
         let mask = self.slots.len() - 1;
         let mut i = hasher.hash(&k) as usize & mask;
         loop {
@@ -174,7 +218,7 @@ impl<'a> Table<'a> {
     fn grow(&mut self, hasher: Hasher) {
         let size = 2 * self.slots.len();
         self.slots.clear();
-        self.slots.resize(size, EMPTY);
+        self.slots.resize(size, (K::default(), u32::MAX));
         for (j, k) in self.keys.iter().enumerate() {
             let mut i = hasher.hash(k) as usize & (size - 1);
             while self.slots[i].1 != u32::MAX {
@@ -186,7 +230,10 @@ impl<'a> Table<'a> {
 }
 
 /// The grouped weld of [`weld`], on keys that repeat less.
-fn weld_grouped(corners: &(impl Corners + ?Sized), hasher: Hasher) -> (Vec<f64>, Vec<u32>) {
+fn weld_grouped<K: WeldKey>(
+    corners: &(impl Corners<K> + ?Sized),
+    hasher: Hasher,
+) -> (Vec<K>, Vec<u32>) {
     let n = corners.len();
     if n == 0 {
         return (Vec::new(), Vec::new());
@@ -232,7 +279,7 @@ fn weld_grouped(corners: &(impl Corners + ?Sized), hasher: Hasher) -> (Vec<f64>,
     let tasks = groups.min(rayon::current_num_threads().max(1));
     let per_task = groups.div_ceil(tasks);
     let range = |t: usize| (t * per_task).min(groups)..((t + 1) * per_task).min(groups);
-    let mut entries: Vec<(Key, u32)> = vec![([0; 3], 0); n];
+    let mut entries: Vec<(K, u32)> = vec![(K::default(), 0); n];
     split_lengths(
         &mut entries,
         (0..tasks).map(|t| sizes[range(t)].iter().sum()),
@@ -258,7 +305,7 @@ fn weld_grouped(corners: &(impl Corners + ?Sized), hasher: Hasher) -> (Vec<f64>,
 
     // Pass 3: per group, a local id for every entry (replacing its corner id), with the
     // first corner and the key of each local id.
-    let welded: Vec<(Vec<u32>, Vec<Key>)> = split_lengths(&mut entries, sizes.iter().copied())
+    let welded: Vec<(Vec<u32>, Vec<K>)> = split_lengths(&mut entries, sizes.iter().copied())
         .into_par_iter()
         .map_init(Vec::new, |table, part| weld_group(part, table, hasher))
         .collect();
@@ -300,13 +347,10 @@ fn weld_grouped(corners: &(impl Corners + ?Sized), hasher: Hasher) -> (Vec<f64>,
         .par_iter()
         .map(|(f, _)| f.iter().map(|&c| faces[c as usize]).collect())
         .collect();
-    let mut vertices = vec![0f64; 3 * total as usize];
+    let mut vertices = vec![K::default(); total as usize];
     for ((_, keys), ids) in welded.iter().zip(&global) {
         for (k, &id) in keys.iter().zip(ids) {
-            let v = &mut vertices[3 * id as usize..3 * id as usize + 3];
-            for (x, &b) in v.iter_mut().zip(k) {
-                *x = f64::from(f32::from_bits(b));
-            }
+            vertices[id as usize] = *k;
         }
     }
     drop(welded);
@@ -343,11 +387,11 @@ fn weld_grouped(corners: &(impl Corners + ?Sized), hasher: Hasher) -> (Vec<f64>,
 /// Welds one group. `part` holds the group's `(key, corner)` entries in corner order;
 /// each corner id is replaced by the entry's local id. Returns the first corner and
 /// the key of each local id. `slots` is scratch space reused between groups.
-fn weld_group(
-    part: &mut [(Key, u32)],
-    slots: &mut Vec<(Key, u32)>,
+fn weld_group<K: WeldKey>(
+    part: &mut [(K, u32)],
+    slots: &mut Vec<(K, u32)>,
     hasher: Hasher,
-) -> (Vec<u32>, Vec<Key>) {
+) -> (Vec<u32>, Vec<K>) {
     // Most keys reaching here are distinct (repeats were merged per chunk).
     let mut t = Table::new(slots, part.len());
     let mut firsts = Vec::new();
@@ -366,15 +410,15 @@ mod tests {
     use super::*;
 
     /// The plain definition: ids by first appearance through a map.
-    fn reference(keys: &[Key]) -> (Vec<f64>, Vec<u32>) {
+    fn reference<K: WeldKey + std::hash::Hash>(keys: &[K]) -> (Vec<K>, Vec<u32>) {
         let mut map = std::collections::HashMap::new();
         let mut v = Vec::new();
         let f = keys
             .iter()
             .map(|k| {
                 *map.entry(*k).or_insert_with(|| {
-                    v.extend(k.map(|b| f64::from(f32::from_bits(b))));
-                    (v.len() / 3 - 1) as u32
+                    v.push(*k);
+                    (v.len() - 1) as u32
                 })
             })
             .collect();
@@ -400,7 +444,13 @@ mod tests {
                 };
                 keys.push(key([x, (i % 7) as f32, 0.5]));
             }
+            let keys64: Vec<Key64> = keys
+                .iter()
+                .map(|k| key64(k.map(|b| f64::from(f32::from_bits(b)))))
+                .collect();
             let want = reference(&keys);
+            let want64 = reference(&keys64);
+            assert_eq!(want.1, want64.1);
             for threads in [1, 2, 3] {
                 let pool = rayon::ThreadPoolBuilder::new()
                     .num_threads(threads)
@@ -410,6 +460,8 @@ mod tests {
                 let grouped = pool.install(|| weld_grouped(&keys[..], Hasher::new()));
                 assert_eq!(grouped, want, "grouped, n = {n}, threads = {threads}");
                 assert_eq!(got, want, "n = {n}, threads = {threads}");
+                let got64 = pool.install(|| weld(&keys64[..]));
+                assert_eq!(got64, want64, "f64, n = {n}, threads = {threads}");
             }
         }
     }
