@@ -4,20 +4,26 @@
 //! wherever the operation defines where each element came from.
 
 pub mod collapse;
+pub mod degenerate;
 pub mod duplicated_faces;
 pub mod duplicated_vertices;
 pub mod isolated;
 pub mod merge;
+pub mod obtuse;
 pub mod separate;
 pub mod submesh;
 mod surface;
 pub mod transform;
 
 pub use collapse::{CollapseParams, collapse_short_edges};
+pub use degenerate::{
+    DegenerateInfo, remove_degenerated_triangles, remove_degenerated_triangles_raw,
+};
 pub use duplicated_faces::remove_duplicated_faces;
 pub use duplicated_vertices::{remove_duplicated_vertices, remove_duplicated_vertices_raw};
 pub use isolated::{remove_isolated_vertices, remove_isolated_vertices_raw, tet_boundary};
 pub use merge::merge_meshes;
+pub use obtuse::{ObtuseInfo, remove_obtuse_triangles, remove_obtuse_triangles_raw};
 pub use separate::{Connectivity, separate_mesh};
 pub use submesh::submesh;
 pub use transform::{rigid_transform, scale_mesh};

@@ -3,8 +3,8 @@
 //! lists kept up to date by every edit. Faces keep their slot (and their source
 //! face) until the surface is turned back into a [`Mesh`].
 
-use pymesh_core::{Attribute, Domain, Mesh};
 use pymesh_core::predicates::{collinear3d, orient2d};
+use pymesh_core::{Attribute, Domain, Mesh};
 
 use crate::carry;
 
@@ -92,6 +92,44 @@ impl Surface {
                 list.swap_remove(i);
             }
         }
+    }
+
+    /// Merges vertex `b` into `a`: the faces with both die, the others use `a`
+    /// where they used `b` (`b` is left without faces).
+    pub fn merge_into(&mut self, b: u32, a: u32) {
+        for f in self.edge_faces(a, b) {
+            self.kill_face(f);
+        }
+        let moved = std::mem::take(&mut self.vf[b as usize]);
+        for &f in &moved {
+            for v in &mut self.faces[f as usize] {
+                if *v == b {
+                    *v = a;
+                }
+            }
+        }
+        self.vf[a as usize].extend(moved);
+    }
+
+    /// Splits alive face `f`, which has the edge ab, at vertex `c` (a vertex on
+    /// that edge): `f` dies and its two halves, in `f`'s orientation and with its
+    /// source, are pushed. Returns them.
+    pub fn split_face(&mut self, f: u32, a: u32, b: u32, c: u32) -> [u32; 2] {
+        let face = self.faces[f as usize];
+        // Rotate so that the edge comes first, as (x, y) in the face's order.
+        let i = (0..3)
+            .find(|&i| {
+                let (x, y) = (face[i], face[(i + 1) % 3]);
+                (x == a && y == b) || (x == b && y == a)
+            })
+            .expect("the face has the edge");
+        let (x, y, d) = (face[i], face[(i + 1) % 3], face[(i + 2) % 3]);
+        let source = self.source[f as usize];
+        self.kill_face(f);
+        [
+            self.push_face([x, c, d], source),
+            self.push_face([c, y, d], source),
+        ]
     }
 
     /// Vertices sharing a face with `v` (sorted, without `v`).
