@@ -324,6 +324,7 @@ fn slivers_and_needles_on_a_closed_cube_are_removed() {
                 })
                 .collect();
             move_onto_link_edges(&mut m, &movable, 6, &mut state);
+            assert!(num_degenerate(&m) >= 6, "round {round}: too few moved");
         }
         // T-junctions covered by slivers (t in (0, 1)) and needles (t = 0, a
         // zero-length edge), each on a different input face.
