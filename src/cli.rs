@@ -97,6 +97,15 @@ pub enum Command {
     /// Collapse short edges, shortest first, keeping the surface manifold (and features).
     #[command(after_help = cc::COLLAPSE_AFTER)]
     Collapse(cc::CollapseArgs),
+    /// Repair a scanned or CAD surface: PyMesh's fix_mesh.py pipeline.
+    #[command(after_help = cc::FIX_AFTER)]
+    Fix(cc::FixArgs),
+    /// Remove exactly degenerate triangles (no new vertices, exact predicates).
+    #[command(after_help = cc::REMOVE_DEGENERATED_AFTER)]
+    RemoveDegeneratedTriangles(cc::RemoveDegeneratedArgs),
+    /// Split triangles with a corner above a maximum angle.
+    #[command(after_help = cc::REMOVE_OBTUSE_AFTER)]
+    RemoveObtuseTriangles(cc::RemoveObtuseArgs),
     /// Split edges longer than a length until none is left.
     #[command(after_help = cc::SPLIT_AFTER)]
     Split(cc::SplitArgs),

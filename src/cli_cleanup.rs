@@ -374,3 +374,86 @@ pub struct TetToHexArgs {
     #[command(flatten)]
     pub io: MeshIo,
 }
+
+pub const REMOVE_DEGENERATED_AFTER: &str = "\
+Removes every exactly degenerate triangle without adding vertices or moving any (PyMesh's
+remove_degenerated_triangles): faces with a repeated index go; each iteration merges the ends
+of zero-length edges, then for every triangle whose corners are exactly collinear splits the
+faces on its long edge at its middle vertex and drops it. Every decision uses exact
+predicates. Report: num_degenerate_left (0 unless --num-iterations ran out), num_vertex_merged,
+num_face_split, num_repeated_index_faces (and ori_face_indices with --maps).
+
+Examples:
+  pymesh remove-degenerated-triangles scan.stl -o clean.ply
+  pymesh remove-degenerated-triangles cad.obj -o clean.obj --num-iterations 100";
+
+/// Options of `remove-degenerated-triangles`.
+#[derive(Debug, Args)]
+pub struct RemoveDegeneratedArgs {
+    /// Rounds of merging and splitting at most.
+    #[arg(long, default_value_t = 5, value_name = "N")]
+    pub num_iterations: usize,
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}
+
+pub const REMOVE_OBTUSE_AFTER: &str = "\
+Splits triangles with a corner above --max-angle degrees (> 90) at the foot of that corner
+on the opposite edge, splitting every face of that edge (PyMesh's remove_obtuse_triangles),
+corners visited by decreasing angle, each edge's faces split once per iteration. Vertex
+attributes interpolate along the edge. Report: num_triangle_split, num_obtuse_left (and
+ori_face_indices with --maps).
+
+Examples:
+  pymesh remove-obtuse-triangles scan.ply -o better.ply --max-angle 150
+  pymesh remove-obtuse-triangles part.obj -o part2.obj --max-angle 120 --max-iterations 20";
+
+/// Options of `remove-obtuse-triangles`.
+#[derive(Debug, Args)]
+pub struct RemoveObtuseArgs {
+    /// Largest corner angle allowed, in degrees (over 90, under 180).
+    #[arg(long, default_value_t = 120.0, value_name = "DEG")]
+    pub max_angle: f64,
+    /// Rounds of splitting at most.
+    #[arg(long, default_value_t = 5, value_name = "N")]
+    pub max_iterations: usize,
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}
+
+/// How fine `fix` makes the mesh.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DetailArg {
+    /// Target edge length 1% of the bbox diagonal.
+    Low,
+    /// 0.5%.
+    Normal,
+    /// 0.25%.
+    High,
+}
+
+pub const FIX_AFTER: &str = "\
+PyMesh's fix_mesh.py, step by step: target length L = bbox diagonal x 1e-2 / 5e-3 / 2.5e-3
+(--detail low / normal / high); remove degenerated triangles; split edges longer than L; up to
+10 rounds of collapsing edges <= 1e-6 and <= L (features kept) and splitting triangles above
+150 degrees; remove duplicated faces; split triangles above 179 degrees; remove isolated
+vertices. The report lists every step with the counts after it. Not run yet: resolving
+self-intersections and keeping the outer hull (fix_mesh.py steps 5 and 7), which need the exact
+arrangement engine; the report names them under `skipped`.
+
+Examples:
+  pymesh fix scan.obj -o fixed.ply
+  pymesh fix scan.obj -o fixed.ply --detail high --report fix.json --pretty";
+
+/// Options of `fix`.
+#[derive(Debug, Args)]
+pub struct FixArgs {
+    /// Target resolution.
+    #[arg(long, value_enum, default_value = "normal")]
+    pub detail: DetailArg,
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}

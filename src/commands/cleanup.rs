@@ -560,3 +560,104 @@ pub fn tet_to_hex(g: &Global, a: TetToHexArgs) -> Result<Status> {
         Ok(element_map_outcome(m, mesh, map, "ori_voxel_index", true))
     })
 }
+
+pub fn remove_degenerated(g: &Global, a: RemoveDegeneratedArgs) -> Result<Status> {
+    let n = a.num_iterations;
+    run_op(g, "remove-degenerated-triangles", &a.io, |m| {
+        let (mesh, i) = cleanup::remove_degenerated_triangles(m, n)?;
+        if i.num_degenerate_left > 0 && !g.quiet {
+            eprintln!(
+                "pymesh: warning: {} degenerate triangles left after {n} iterations; \
+                 give more --num-iterations",
+                i.num_degenerate_left
+            );
+        }
+        Ok(Outcome {
+            mesh,
+            info: info(&[
+                ("num_degenerate_left", json!(i.num_degenerate_left)),
+                ("num_iterations", json!(i.num_iterations)),
+                ("num_vertex_merged", json!(i.num_vertex_merged)),
+                ("num_face_split", json!(i.num_face_split)),
+                (
+                    "num_repeated_index_faces",
+                    json!(i.num_repeated_index_faces),
+                ),
+            ]),
+            maps: vec![("ori_face_indices", i.ori_face_indices)],
+        })
+    })
+}
+
+pub fn remove_obtuse(g: &Global, a: RemoveObtuseArgs) -> Result<Status> {
+    let (angle, n) = (a.max_angle, a.max_iterations);
+    run_op(g, "remove-obtuse-triangles", &a.io, |m| {
+        let (mesh, i) = cleanup::remove_obtuse_triangles(m, angle, n)?;
+        Ok(Outcome {
+            mesh,
+            info: info(&[
+                ("num_triangle_split", json!(i.num_triangle_split)),
+                ("num_obtuse_left", json!(i.num_obtuse_left)),
+                ("num_iterations", json!(i.num_iterations)),
+            ]),
+            maps: vec![("ori_face_indices", i.ori_face_indices)],
+        })
+    })
+}
+
+pub fn fix(g: &Global, a: FixArgs) -> Result<Status> {
+    let detail = match a.detail {
+        DetailArg::Low => cleanup::Detail::Low,
+        DetailArg::Normal => cleanup::Detail::Normal,
+        DetailArg::High => cleanup::Detail::High,
+    };
+    run_op(g, "fix", &a.io, |m| {
+        let (mesh, i) = cleanup::fix_mesh(m, detail)?;
+        let steps: Vec<Value> = i
+            .steps
+            .iter()
+            .map(|s| {
+                let mut e = Map::new();
+                e.insert("step".into(), json!(s.name));
+                if s.round > 0 {
+                    e.insert("round".into(), json!(s.round));
+                }
+                e.insert("num_vertices".into(), json!(s.num_vertices));
+                e.insert("num_faces".into(), json!(s.num_faces));
+                for (k, v) in &s.counts {
+                    e.insert((*k).into(), json!(v));
+                }
+                Value::Object(e)
+            })
+            .collect();
+        let skipped: Vec<Value> = i
+            .skipped
+            .iter()
+            .map(|(n, why)| json!({"step": n, "why": why}))
+            .collect();
+        if g.verbose > 0 && !g.quiet {
+            for s in &i.steps {
+                eprintln!(
+                    "pymesh: fix: {}{}: {} vertices, {} faces",
+                    s.name,
+                    if s.round > 0 {
+                        format!(" (round {})", s.round)
+                    } else {
+                        String::new()
+                    },
+                    s.num_vertices,
+                    s.num_faces
+                );
+            }
+        }
+        let mut fields = Map::new();
+        fields.insert("target_length".into(), json!(i.target_length));
+        fields.insert("steps".into(), Value::Array(steps));
+        fields.insert("skipped".into(), Value::Array(skipped));
+        Ok(Outcome {
+            mesh,
+            info: fields,
+            maps: Vec::new(),
+        })
+    })
+}

@@ -488,3 +488,72 @@ fn element_conversions_and_refinement() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
 }
+
+#[test]
+fn degenerate_and_obtuse_removal() {
+    let d = tmp();
+    // A square of two triangles plus a sliver whose middle vertex lies exactly on the
+    // diagonal's extension... here: vertex 4 exactly on edge 0-1, with the sliver (0,1,4).
+    let m = Mesh::from_faces(
+        3,
+        vec![
+            0.0, 0.0, 0.0, 2.0, 0.0, 0.0, 2.0, 2.0, 0.0, 0.0, 2.0, 0.0, 1.0, 0.0, 0.0,
+        ],
+        vec![0, 4, 3, 4, 1, 3, 1, 2, 3, 0, 1, 4],
+        3,
+    )
+    .unwrap();
+    let input = write(d.path(), "sliver.ply", &m);
+    let o = d.path().join("o.ply");
+    let r = report(&["remove-degenerated-triangles", s(&input), "-o", s(&o)]);
+    assert_eq!(r["num_degenerate_left"], 0);
+    assert_eq!(r["num_faces"], 3);
+    let out = read(&o);
+    assert_eq!(pymesh_core::topology::degenerate_faces(&out).total(), 0);
+
+    let obtuse = Mesh::from_faces(
+        3,
+        vec![0.0, 0.0, 0.0, 1.0, 0.1, 0.0, -1.0, 0.1, 0.0],
+        vec![0, 1, 2],
+        3,
+    )
+    .unwrap();
+    let input = write(d.path(), "obtuse.ply", &obtuse);
+    let r = report(&["remove-obtuse-triangles", s(&input), "-o", s(&o)]);
+    assert_eq!(r["num_faces"], 2);
+    assert_eq!(r["num_triangle_split"], 1);
+    assert_eq!(r["num_obtuse_left"], 0);
+    let out = pymesh()
+        .args([
+            "remove-obtuse-triangles",
+            s(&input),
+            "-o",
+            s(&o),
+            "--max-angle",
+            "80",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+}
+
+#[test]
+fn fix_keeps_closed_manifolds_and_their_genus() {
+    let Some(corpus) = crate::common::corpus() else {
+        return;
+    };
+    let d = tmp();
+    // fertility: genus 4 (χ = −6); armadillo: a sphere (χ = 2).
+    for (name, chi) in [("fertility.off", -6), ("armadillo.obj", 2)] {
+        let input = corpus.join("surface_clean").join(name);
+        let o = d.path().join("fixed.ply");
+        let r = report(&["fix", s(&input), "-o", s(&o), "--detail", "low"]);
+        let m = read(&o);
+        let c = pymesh_core::topology::surface_checks(&m);
+        assert!(c.closed && c.edge_manifold && c.vertex_manifold && c.oriented, "{name}");
+        assert_eq!(c.euler_characteristic, chi, "{name}: genus kept");
+        assert_eq!(pymesh_core::topology::degenerate_faces(&m).total(), 0, "{name}");
+        assert_eq!(r["skipped"].as_array().unwrap().len(), 2);
+        assert!(r["steps"].as_array().unwrap().len() >= 7);
+    }
+}

@@ -7,6 +7,7 @@ pub mod collapse;
 pub mod degenerate;
 pub mod duplicated_faces;
 pub mod duplicated_vertices;
+pub mod fix;
 pub mod isolated;
 pub mod merge;
 pub mod obtuse;
@@ -21,6 +22,7 @@ pub use degenerate::{
 };
 pub use duplicated_faces::remove_duplicated_faces;
 pub use duplicated_vertices::{remove_duplicated_vertices, remove_duplicated_vertices_raw};
+pub use fix::{Detail, fix_mesh};
 pub use isolated::{remove_isolated_vertices, remove_isolated_vertices_raw, tet_boundary};
 pub use merge::merge_meshes;
 pub use obtuse::{ObtuseInfo, remove_obtuse_triangles, remove_obtuse_triangles_raw};
