@@ -946,6 +946,154 @@ register(Workload(
 
 
 # ----------------------------------------------------------------------------------------------
+# Cleanup and remeshing (issue 5): pymesh's compute phase (report timings.compute) against the
+# peers' in-memory filters, on the 1M-triangle torus and a 2M-triangle soup.
+# ----------------------------------------------------------------------------------------------
+
+SOUP_GRID = (1024, 1024)   # 2,097,152 triangles, 6,291,456 soup vertices
+
+
+def soup_file():
+    """The torus of SOUP_GRID as a triangle soup (3 vertices per face), binary PLY."""
+    nu, nv = SOUP_GRID
+    path = os.path.join(INPUTS, "soup_%dx%d.ply" % (nu, nv))
+    stamp = path + ".ok"
+    want = "v%s soup %d %d" % (INPUT_VERSION, nu, nv)
+    if os.path.exists(path) and os.path.exists(stamp) and open(stamp).read() == want:
+        return path
+    import numpy as np
+    import meshio
+    V, F = torus(nu, nv)
+    S = V[F].reshape(-1, 3)
+    SF = np.arange(len(S), dtype="int32").reshape(-1, 3)
+    os.makedirs(INPUTS, exist_ok=True)
+    log("  generating %s (%d triangles) ..." % (os.path.basename(path), len(F)))
+    with quiet():
+        meshio.write(path + ".tmp.ply", meshio.Mesh(S, [("triangle", SF)]), binary=True)
+    os.replace(path + ".tmp.ply", path)
+    with open(stamp, "w") as fh:
+        fh.write(want)
+    return path
+
+
+def _prep_soup():
+    path = soup_file()
+    nu, nv = SOUP_GRID
+    import numpy as np
+    with quiet():
+        m = _meshio().read(path)
+    V = np.ascontiguousarray(m.points, dtype=float)
+    F = np.ascontiguousarray(m.cells_dict["triangle"], dtype=np.int64)
+    return {"size": size_text(2 * nu * nv, os.path.getsize(path), 6 * nu * nv), "path": path,
+            "out": workdir("cleanup_soup.ply"), "report": workdir("cleanup_soup.json"),
+            "V": V, "F": F, "elems": 2 * nu * nv}
+
+
+def _prep_torus_op(name):
+    def prep():
+        p = _prep_attr(name)()
+        nu, nv = TORUS_GRID
+        p["out"] = workdir("cleanup_%s.ply" % name)
+        p["report"] = workdir("cleanup_%s.json" % name)
+        p["elems"] = 2 * nu * nv
+        return p
+    return prep
+
+
+def _pml_filter(name, **kw):
+    def run(p):
+        pml = _pymeshlab()
+        ms = pml.MeshSet()
+        ms.add_mesh(pml.Mesh(p["V"], p["F"].astype("int32")))
+        getattr(ms, name)(**{k: (v() if callable(v) else v) for k, v in kw.items()})
+        return ms.current_mesh().face_number()
+    return run
+
+
+def _trimesh_merge(p):
+    t = _trimesh().Trimesh(p["V"], p["F"], process=False)
+    t.merge_vertices()
+    return len(t.vertices)
+
+
+def _igl_dedup(p):
+    import igl
+    return igl.remove_duplicate_vertices(p["V"], p["F"], 0.0)
+
+
+def _igl_loop(p):
+    import igl
+    return igl.loop(p["V"], p["F"], 1)
+
+
+def _pml_percentage(x):
+    return lambda: _pymeshlab().PercentageValue(x)
+
+
+def _cleanup_workload(name, prep, argv, peers, note, elem_rate="tri", target=None):
+    register(Workload(
+        name=name,
+        prepare=prep,
+        pymesh=lambda p, argv=argv: argv(p) + ["--timings", "--report", p["report"]],
+        peers=peers,
+        report_time="compute",
+        elem_rate=elem_rate,
+        note=note,
+        target=target,
+        cleanup=lambda p: remove(p["out"]),
+    ))
+
+
+_cleanup_workload(
+    "cleanup/dedup-soup-2M", _prep_soup,
+    lambda p: ["remove-duplicated-vertices", p["path"], "-o", p["out"], "--tol", "0"],
+    {"pymeshlab": _pml_filter("meshing_remove_duplicate_vertices"), "trimesh": _trimesh_merge,
+     "libigl": _igl_dedup},
+    "exact vertex merging of a 2.1M-triangle soup (6.3M vertices -> 1.05M). pymesh: compute "
+    "phase of remove-duplicated-vertices --tol 0 (parallel exact weld); peers in memory. "
+    "Target 20 Mtri/s and <= 0.2x pymeshlab")
+_cleanup_workload(
+    "cleanup/remove-duplicated-faces-torus-1M", _prep_torus_op("dupfaces"),
+    lambda p: ["remove-duplicated-faces", p["path"], "-o", p["out"]],
+    {"pymeshlab": _pml_filter("meshing_remove_duplicate_faces")},
+    "a pass over a clean 1M-face mesh (nothing to remove)")
+_cleanup_workload(
+    "cleanup/remove-isolated-torus-1M", _prep_torus_op("isolated"),
+    lambda p: ["remove-isolated-vertices", p["path"], "-o", p["out"]],
+    {"pymeshlab": _pml_filter("meshing_remove_unreferenced_vertices")},
+    "a pass over a clean 1M-face mesh (nothing to remove)")
+_cleanup_workload(
+    "cleanup/collapse-torus-1M", _prep_torus_op("collapse"),
+    lambda p: ["collapse", p["path"], "-o", p["out"], "--abs-threshold", "0.005"],
+    {},
+    "collapse_short_edges at 0.005 (about a third of the torus's edges are shorter); no peer "
+    "has PyMesh's operation (quadric decimation is another algorithm). Target 5 Mfaces/s")
+_cleanup_workload(
+    "cleanup/split-torus-1M", _prep_torus_op("split"),
+    lambda p: ["split", p["path"], "-o", p["out"], "--max-edge-length", "0.004"],
+    {},
+    "split_long_edges at 0.004 (most u-edges are longer). Target 5 Mfaces/s")
+_cleanup_workload(
+    "cleanup/degenerate-torus-1M", _prep_torus_op("degenerate"),
+    lambda p: ["remove-degenerated-triangles", p["path"], "-o", p["out"]],
+    {"pymeshlab": _pml_filter("meshing_remove_null_faces")},
+    "a pass over a clean 1M-face mesh (exact collinearity test of every face). Target 5 Mfaces/s")
+_cleanup_workload(
+    "cleanup/obtuse-torus-1M", _prep_torus_op("obtuse"),
+    lambda p: ["remove-obtuse-triangles", p["path"], "-o", p["out"], "--max-angle", "100"],
+    {},
+    "remove_obtuse_triangles above 100 degrees (the torus's inner ring has them). Target 5 Mfaces/s")
+_cleanup_workload(
+    "cleanup/loop-torus-1M", _prep_torus_op("loop"),
+    lambda p: ["subdivide", p["path"], "-o", p["out"], "--method", "loop", "--order", "1"],
+    {"pymeshlab": _pml_filter("meshing_surface_subdivision_loop", iterations=1,
+                              threshold=_pml_percentage(0)),
+     "libigl": _igl_loop},
+    "one Loop step, 1M -> 4.2M faces; elements/s counts input faces (x4 for output faces). "
+    "Target 20 M output faces/s")
+
+
+# ----------------------------------------------------------------------------------------------
 # Running and reporting
 # ----------------------------------------------------------------------------------------------
 

@@ -550,9 +550,16 @@ fn fix_keeps_closed_manifolds_and_their_genus() {
         let r = report(&["fix", s(&input), "-o", s(&o), "--detail", "low"]);
         let m = read(&o);
         let c = pymesh_core::topology::surface_checks(&m);
-        assert!(c.closed && c.edge_manifold && c.vertex_manifold && c.oriented, "{name}");
+        assert!(
+            c.closed && c.edge_manifold && c.vertex_manifold && c.oriented,
+            "{name}"
+        );
         assert_eq!(c.euler_characteristic, chi, "{name}: genus kept");
-        assert_eq!(pymesh_core::topology::degenerate_faces(&m).total(), 0, "{name}");
+        assert_eq!(
+            pymesh_core::topology::degenerate_faces(&m).total(),
+            0,
+            "{name}"
+        );
         assert_eq!(r["skipped"].as_array().unwrap().len(), 2);
         assert!(r["steps"].as_array().unwrap().len() >= 7);
     }
