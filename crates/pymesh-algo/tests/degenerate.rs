@@ -618,3 +618,26 @@ fn obtuse_splits_keep_area_manifold_and_attributes() {
         assert_eq!(again, (out, info), "{what}: not deterministic");
     }
 }
+
+#[test]
+fn clean_meshes_pass_through_unchanged() {
+    // The fast path (nothing to do) must give what the full pass gives: the mesh.
+    use pymesh_algo::cleanup::{remove_degenerated_triangles, remove_obtuse_triangles};
+    let m = pymesh_algo::generate::generate_icosphere(1.0, &[0.0; 3], 2).unwrap();
+    let (a, i) = remove_degenerated_triangles(&m, 5).unwrap();
+    assert_eq!(a, m);
+    assert_eq!(
+        i.ori_face_indices,
+        (0..m.num_faces() as u32).collect::<Vec<_>>()
+    );
+    let (b, i) = remove_obtuse_triangles(&m, 150.0, 5).unwrap();
+    assert_eq!(b, m);
+    assert_eq!(i.num_triangle_split, 0);
+    // One isolated vertex: the full pass runs and drops it.
+    let mut iso = m.clone();
+    iso.vertices.extend([5.0, 5.0, 5.0]);
+    let (c, _) = remove_degenerated_triangles(&iso, 5).unwrap();
+    assert_eq!(c, m);
+    let (c, _) = remove_obtuse_triangles(&iso, 150.0, 5).unwrap();
+    assert_eq!(c, m);
+}

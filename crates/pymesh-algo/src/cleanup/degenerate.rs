@@ -27,8 +27,9 @@
 use pymesh_core::Mesh;
 
 use super::from_raw;
-use super::surface::{P3, Surface};
+use super::surface::{P3, Surface, mesh_points, passes_through};
 use crate::AlgoError;
+use rayon::prelude::*;
 
 /// What [`remove_degenerated_triangles`] did.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -158,6 +159,26 @@ pub fn remove_degenerated_triangles(
             "remove_degenerated_triangles needs triangles (use quad-to-tri first)".into(),
         ));
     }
+    // Most meshes have nothing to remove: one parallel exact scan says so.
+    if passes_through(mesh) {
+        let clean = (0..mesh.num_faces()).into_par_iter().all(|f| {
+            let t = &mesh.faces[3 * f..3 * f + 3];
+            t[0] != t[1] && t[1] != t[2] && t[0] != t[2] && !exactly_degenerate(mesh, f)
+        });
+        if clean {
+            return Ok((
+                mesh.clone(),
+                DegenerateInfo {
+                    ori_face_indices: (0..mesh.num_faces() as u32).collect(),
+                    num_iterations: 0,
+                    num_degenerate_left: 0,
+                    num_repeated_index_faces: 0,
+                    num_vertex_merged: 0,
+                    num_face_split: 0,
+                },
+            ));
+        }
+    }
     let (mut s, dropped) = Surface::new(mesh);
     let (mut used, mut merged, mut split) = (0, 0, 0);
     for _ in 0..num_iterations {
@@ -185,6 +206,20 @@ pub fn remove_degenerated_triangles(
             num_face_split: split,
         },
     ))
+}
+
+/// Whether face `f`'s corners are exactly collinear (as [`Surface::degenerate`]).
+fn exactly_degenerate(mesh: &Mesh, f: usize) -> bool {
+    let p = mesh_points(mesh, f);
+    if mesh.dim == 2 {
+        pymesh_core::predicates::orient2d(
+            [p[0][0], p[0][1]],
+            [p[1][0], p[1][1]],
+            [p[2][0], p[2][1]],
+        ) == 0
+    } else {
+        pymesh_core::predicates::collinear3d(p[0], p[1], p[2])
+    }
 }
 
 /// [`remove_degenerated_triangles`] on raw arrays: #V × dim vertices and #F × 3

@@ -2,6 +2,7 @@
 //! either orientation) are resolved by PyMesh's dominant-orientation rule.
 
 use pymesh_core::Mesh;
+use rayon::prelude::*;
 
 use super::like;
 use crate::carry;
@@ -47,12 +48,13 @@ pub fn remove_duplicated_faces(mesh: &Mesh, fins_only: bool) -> (Mesh, Duplicate
     let k = mesh.vertex_per_face;
     let nf = mesh.num_faces();
     let mut keyed: Vec<([u32; 4], u32, bool)> = (0..nf)
+        .into_par_iter()
         .map(|f| {
             let (key, forward) = canonical(&mesh.faces[f * k..(f + 1) * k]);
             (key, f as u32, forward)
         })
         .collect();
-    keyed.sort_unstable();
+    keyed.par_sort_unstable();
     let mut kept: Vec<u32> = Vec::with_capacity(nf);
     let mut start = 0;
     while start < keyed.len() {

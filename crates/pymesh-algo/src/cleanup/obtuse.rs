@@ -23,8 +23,9 @@
 use pymesh_core::Mesh;
 
 use super::from_raw;
-use super::surface::{P3, Surface, cross, dot, sub};
+use super::surface::{P3, Surface, cross, dot, mesh_points, passes_through, sub};
 use crate::{AlgoError, invalid};
+use rayon::prelude::*;
 
 /// What [`remove_obtuse_triangles`] did.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -130,6 +131,25 @@ pub fn remove_obtuse_triangles(
         ));
     }
     let max = max_angle_degrees.to_radians();
+    // Most meshes have no corner above the limit: one parallel scan says so.
+    if passes_through(mesh) {
+        let fine = (0..mesh.num_faces()).into_par_iter().all(|f| {
+            let t = &mesh.faces[3 * f..3 * f + 3];
+            let p = mesh_points(mesh, f);
+            t[0] != t[1] && t[1] != t[2] && t[0] != t[2] && (0..3).all(|i| angle(p, i) <= max)
+        });
+        if fine {
+            return Ok((
+                mesh.clone(),
+                ObtuseInfo {
+                    num_triangle_split: 0,
+                    ori_face_indices: (0..mesh.num_faces() as u32).collect(),
+                    num_obtuse_left: 0,
+                    num_iterations: 0,
+                },
+            ));
+        }
+    }
     let (mut s, _) = Surface::new(mesh);
     let (mut used, mut split) = (0, 0);
     for _ in 0..max_iterations {

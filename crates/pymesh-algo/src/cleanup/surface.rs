@@ -253,6 +253,27 @@ impl Surface {
     }
 }
 
+/// Whether an operation that finds nothing to change in `mesh` may return it as
+/// it is: [`Surface::to_mesh`] of an untouched surface is the mesh itself exactly
+/// when every vertex is used and there are no voxels (which it drops).
+pub(crate) fn passes_through(mesh: &Mesh) -> bool {
+    mesh.voxels.is_empty() && pymesh_core::topology::num_isolated_vertices(mesh) == 0
+}
+
+/// The triangle corners of face `f` of `mesh` as [`Surface`] sees them (z = 0 in 2D).
+pub(crate) fn mesh_points(mesh: &Mesh, f: usize) -> [P3; 3] {
+    let d = mesh.dim;
+    let t = [
+        mesh.faces[3 * f],
+        mesh.faces[3 * f + 1],
+        mesh.faces[3 * f + 2],
+    ];
+    t.map(|v| {
+        let p = &mesh.vertices[v as usize * d..(v as usize + 1) * d];
+        [p[0], p[1], if d == 3 { p[2] } else { 0.0 }]
+    })
+}
+
 pub(crate) fn sub(a: P3, b: P3) -> P3 {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
