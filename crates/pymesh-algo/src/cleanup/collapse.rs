@@ -126,6 +126,9 @@ fn feature_edges(s: &Surface, angle: f64) -> HashSet<(u32, u32)> {
 
 struct Collapser {
     s: Surface,
+    /// Collapses so far; `touched[v]` is the count when v's 1-ring last changed.
+    clock: u64,
+    touched: Vec<u64>,
     t2: f64,
     features: Option<HashSet<(u32, u32)>>,
     alive_v: Vec<bool>,
@@ -301,7 +304,10 @@ impl Collapser {
         }
         self.s.pos[a as usize] = p;
         self.alive_v[b as usize] = false;
+        self.clock += 1;
+        self.touched[a as usize] = self.clock;
         for x in self.s.neighbours(a) {
+            self.touched[x as usize] = self.clock;
             self.push(a, x);
         }
         true
@@ -355,6 +361,8 @@ pub fn collapse_short_edges(
         features,
         alive_v: vec![true; nv],
         heap: BinaryHeap::new(),
+        clock: 0,
+        touched: vec![0; nv],
     };
     let mut edges: Vec<(u32, u32)> = Vec::new();
     for (i, f) in c.s.faces.iter().enumerate() {
@@ -386,16 +394,28 @@ pub fn collapse_short_edges(
                 collapsed += 1;
                 changed = true;
             } else if !c.s.edge_faces(a, b).is_empty() {
-                refused.push((a, b));
+                refused.push((a, b, c.clock));
             }
         }
         if !changed || refused.is_empty() {
             break;
         }
+        // A refusal depends only on the 1-rings of a and b: retry only the edges
+        // whose ends' neighbourhoods changed since they were refused.
         refused.sort_unstable();
-        refused.dedup();
-        for (a, b) in refused {
-            c.push(a, b);
+        refused.dedup_by_key(|e| (e.0, e.1));
+        let mut again = false;
+        for (a, b, at) in refused {
+            if c.alive_v[a as usize]
+                && c.alive_v[b as usize]
+                && (c.touched[a as usize] > at || c.touched[b as usize] > at)
+            {
+                c.push(a, b);
+                again = true;
+            }
+        }
+        if !again {
+            break;
         }
     }
     let removed = remove_small_components(&mut c.s, c.t2);
