@@ -11,6 +11,7 @@ pub mod generate;
 pub mod highlight;
 pub mod meshstat;
 pub mod remesh;
+pub mod spatial;
 
 /// Why an algorithm refused its input.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

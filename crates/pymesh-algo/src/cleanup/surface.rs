@@ -3,8 +3,8 @@
 //! lists kept up to date by every edit. Faces keep their slot (and their source
 //! face) until the surface is turned back into a [`Mesh`].
 
-use pymesh_core::{Attribute, Domain, Mesh};
 use pymesh_core::predicates::{collinear3d, orient2d};
+use pymesh_core::{Attribute, Domain, Mesh};
 
 use crate::carry;
 
@@ -62,6 +62,8 @@ impl Surface {
 
     /// Adds a vertex at `p` on the segment uw (`p ≈ (1 − t)·u + t·w`, which is how
     /// its attributes are interpolated).
+    // No caller since the splits moved out of the collapse; kept for the next edit.
+    #[allow(dead_code)]
     pub fn add_vertex(&mut self, p: P3, u: u32, w: u32, t: f64) -> u32 {
         let id = self.pos.len() as u32;
         self.pos.push(p);
