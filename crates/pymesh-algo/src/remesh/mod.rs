@@ -1,16 +1,19 @@
 //! Remeshing: refinement by subdivision ([`subdivide()`]), by splitting long edges
 //! ([`split_long_edges`]), and conversions between element kinds ([`quad_to_tri`],
-//! [`hex_to_tet`], [`tet_to_hex`]).
+//! [`hex_to_tet`], [`tet_to_hex`]), and isotropic remeshing to a target edge length
+//! ([`remesh()`]).
 //!
 //! Every function returns the new mesh and, per output element, the input element
 //! it came from (PyMesh's `ori_face_index` / `ori_voxel_index`), and carries the
 //! input's attributes where the operation defines where they go.
 
 pub mod elements;
+pub mod isotropic;
 pub mod split;
 pub mod subdivide;
 
 pub use elements::{hex_to_tet, quad_to_tri, tet_to_hex};
+pub use isotropic::{RemeshInfo, RemeshParams, remesh};
 pub use split::split_long_edges;
 pub use subdivide::{SubdivisionMethod, subdivide};
 
