@@ -47,6 +47,7 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('transform', 'transform', [CompletionResultType]::ParameterValue, 'Scale, rotate (about the bounding-box centre) and translate')
             [CompletionResult]::new('collapse', 'collapse', [CompletionResultType]::ParameterValue, 'Collapse short edges, shortest first, keeping the surface manifold (and features)')
             [CompletionResult]::new('fix', 'fix', [CompletionResultType]::ParameterValue, 'Repair a scanned or CAD surface: PyMesh''s fix_mesh.py pipeline')
+            [CompletionResult]::new('remesh', 'remesh', [CompletionResultType]::ParameterValue, 'Isotropic remeshing to a target edge length, projected onto the input')
             [CompletionResult]::new('remove-degenerated-triangles', 'remove-degenerated-triangles', [CompletionResultType]::ParameterValue, 'Remove exactly degenerate triangles (no new vertices, exact predicates)')
             [CompletionResult]::new('remove-obtuse-triangles', 'remove-obtuse-triangles', [CompletionResultType]::ParameterValue, 'Split triangles with a corner above a maximum angle')
             [CompletionResult]::new('split', 'split', [CompletionResultType]::ParameterValue, 'Split edges longer than a length until none is left')
@@ -694,6 +695,37 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('--version', '--version', [CompletionResultType]::ParameterName, 'Print version')
             break
         }
+        'pymesh;remesh' {
+            [CompletionResult]::new('-l', '-l', [CompletionResultType]::ParameterName, 'Target edge length L')
+            [CompletionResult]::new('--target-edge-length', '--target-edge-length', [CompletionResultType]::ParameterName, 'Target edge length L')
+            [CompletionResult]::new('--iterations', '--iterations', [CompletionResultType]::ParameterName, 'Rounds of split, collapse, flip, smooth, project')
+            [CompletionResult]::new('--feature-angle', '--feature-angle', [CompletionResultType]::ParameterName, 'Dihedral angle in degrees above which an edge is a feature (default: none)')
+            [CompletionResult]::new('--input-format', '--input-format', [CompletionResultType]::ParameterName, 'Input format (default: from the extension; for stdin, sniffed from the content)')
+            [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
+            [CompletionResult]::new('--output', '--output', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
+            [CompletionResult]::new('-f', '-f', [CompletionResultType]::ParameterName, 'Output format (default: from the output extension; required for stdout)')
+            [CompletionResult]::new('--format', '--format', [CompletionResultType]::ParameterName, 'Output format (default: from the output extension; required for stdout)')
+            [CompletionResult]::new('--quantization', '--quantization', [CompletionResultType]::ParameterName, 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)')
+            [CompletionResult]::new('--msh-version', '--msh-version', [CompletionResultType]::ParameterName, 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1')
+            [CompletionResult]::new('--report', '--report', [CompletionResultType]::ParameterName, 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)')
+            [CompletionResult]::new('-j', '-j', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
+            [CompletionResult]::new('--threads', '--threads', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
+            [CompletionResult]::new('--no-project', '--no-project', [CompletionResultType]::ParameterName, 'Do not project onto the input surface after smoothing')
+            [CompletionResult]::new('--ascii', '--ascii', [CompletionResultType]::ParameterName, 'Write the text encoding of a format that has a binary one (PLY, STL)')
+            [CompletionResult]::new('--float', '--float', [CompletionResultType]::ParameterName, 'Write 32-bit floats instead of doubles')
+            [CompletionResult]::new('--pretty', '--pretty', [CompletionResultType]::ParameterName, 'Pretty-print the report')
+            [CompletionResult]::new('--timings', '--timings', [CompletionResultType]::ParameterName, 'Add timings (seconds) to the report; off by default so reports are reproducible')
+            [CompletionResult]::new('--maps', '--maps', [CompletionResultType]::ParameterName, 'Also put the index maps (ori_*, index_map, *_sources: one entry per element) in the report; without it the report holds the counts')
+            [CompletionResult]::new('-q', '-q', [CompletionResultType]::ParameterName, 'Print less (no warnings, no progress, no check summary)')
+            [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Print less (no warnings, no progress, no check summary)')
+            [CompletionResult]::new('-v', '-v', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
+            [CompletionResult]::new('--verbose', '--verbose', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help')
+            [CompletionResult]::new('-V', '-V ', [CompletionResultType]::ParameterName, 'Print version')
+            [CompletionResult]::new('--version', '--version', [CompletionResultType]::ParameterName, 'Print version')
+            break
+        }
         'pymesh;remove-degenerated-triangles' {
             [CompletionResult]::new('--num-iterations', '--num-iterations', [CompletionResultType]::ParameterName, 'Rounds of merging and splitting at most')
             [CompletionResult]::new('--input-format', '--input-format', [CompletionResultType]::ParameterName, 'Input format (default: from the extension; for stdin, sniffed from the content)')
@@ -931,6 +963,7 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('transform', 'transform', [CompletionResultType]::ParameterValue, 'Scale, rotate (about the bounding-box centre) and translate')
             [CompletionResult]::new('collapse', 'collapse', [CompletionResultType]::ParameterValue, 'Collapse short edges, shortest first, keeping the surface manifold (and features)')
             [CompletionResult]::new('fix', 'fix', [CompletionResultType]::ParameterValue, 'Repair a scanned or CAD surface: PyMesh''s fix_mesh.py pipeline')
+            [CompletionResult]::new('remesh', 'remesh', [CompletionResultType]::ParameterValue, 'Isotropic remeshing to a target edge length, projected onto the input')
             [CompletionResult]::new('remove-degenerated-triangles', 'remove-degenerated-triangles', [CompletionResultType]::ParameterValue, 'Remove exactly degenerate triangles (no new vertices, exact predicates)')
             [CompletionResult]::new('remove-obtuse-triangles', 'remove-obtuse-triangles', [CompletionResultType]::ParameterValue, 'Split triangles with a corner above a maximum angle')
             [CompletionResult]::new('split', 'split', [CompletionResultType]::ParameterValue, 'Split edges longer than a length until none is left')
@@ -1013,6 +1046,9 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             break
         }
         'pymesh;help;fix' {
+            break
+        }
+        'pymesh;help;remesh' {
             break
         }
         'pymesh;help;remove-degenerated-triangles' {

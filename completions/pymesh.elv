@@ -44,6 +44,7 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand transform 'Scale, rotate (about the bounding-box centre) and translate'
             cand collapse 'Collapse short edges, shortest first, keeping the surface manifold (and features)'
             cand fix 'Repair a scanned or CAD surface: PyMesh''s fix_mesh.py pipeline'
+            cand remesh 'Isotropic remeshing to a target edge length, projected onto the input'
             cand remove-degenerated-triangles 'Remove exactly degenerate triangles (no new vertices, exact predicates)'
             cand remove-obtuse-triangles 'Split triangles with a corner above a maximum angle'
             cand split 'Split edges longer than a length until none is left'
@@ -660,6 +661,36 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand -V 'Print version'
             cand --version 'Print version'
         }
+        &'pymesh;remesh'= {
+            cand -l 'Target edge length L'
+            cand --target-edge-length 'Target edge length L'
+            cand --iterations 'Rounds of split, collapse, flip, smooth, project'
+            cand --feature-angle 'Dihedral angle in degrees above which an edge is a feature (default: none)'
+            cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
+            cand -o 'Output file, `-` for stdout. Written atomically'
+            cand --output 'Output file, `-` for stdout. Written atomically'
+            cand -f 'Output format (default: from the output extension; required for stdout)'
+            cand --format 'Output format (default: from the output extension; required for stdout)'
+            cand --quantization 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)'
+            cand --msh-version 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1'
+            cand --report 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)'
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --no-project 'Do not project onto the input surface after smoothing'
+            cand --ascii 'Write the text encoding of a format that has a binary one (PLY, STL)'
+            cand --float 'Write 32-bit floats instead of doubles'
+            cand --pretty 'Pretty-print the report'
+            cand --timings 'Add timings (seconds) to the report; off by default so reports are reproducible'
+            cand --maps 'Also put the index maps (ori_*, index_map, *_sources: one entry per element) in the report; without it the report holds the counts'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help'
+            cand --help 'Print help'
+            cand -V 'Print version'
+            cand --version 'Print version'
+        }
         &'pymesh;remove-degenerated-triangles'= {
             cand --num-iterations 'Rounds of merging and splitting at most'
             cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
@@ -888,6 +919,7 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand transform 'Scale, rotate (about the bounding-box centre) and translate'
             cand collapse 'Collapse short edges, shortest first, keeping the surface manifold (and features)'
             cand fix 'Repair a scanned or CAD surface: PyMesh''s fix_mesh.py pipeline'
+            cand remesh 'Isotropic remeshing to a target edge length, projected onto the input'
             cand remove-degenerated-triangles 'Remove exactly degenerate triangles (no new vertices, exact predicates)'
             cand remove-obtuse-triangles 'Split triangles with a corner above a maximum angle'
             cand split 'Split edges longer than a length until none is left'
@@ -948,6 +980,8 @@ set edit:completion:arg-completer[pymesh] = {|@words|
         &'pymesh;help;collapse'= {
         }
         &'pymesh;help;fix'= {
+        }
+        &'pymesh;help;remesh'= {
         }
         &'pymesh;help;remove-degenerated-triangles'= {
         }

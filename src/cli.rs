@@ -100,6 +100,9 @@ pub enum Command {
     /// Repair a scanned or CAD surface: PyMesh's fix_mesh.py pipeline.
     #[command(after_help = cc::FIX_AFTER)]
     Fix(cc::FixArgs),
+    /// Isotropic remeshing to a target edge length, projected onto the input.
+    #[command(after_help = cc::REMESH_AFTER)]
+    Remesh(cc::RemeshArgs),
     /// Remove exactly degenerate triangles (no new vertices, exact predicates).
     #[command(after_help = cc::REMOVE_DEGENERATED_AFTER)]
     RemoveDegeneratedTriangles(cc::RemoveDegeneratedArgs),

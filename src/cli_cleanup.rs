@@ -457,3 +457,36 @@ pub struct FixArgs {
     #[command(flatten)]
     pub io: MeshIo,
 }
+
+pub const REMESH_AFTER: &str = "\
+Isotropic remeshing (Botsch & Kobbelt 2004): each iteration splits edges longer than 4/3 L,
+collapses edges shorter than 4/5 L (link condition, no flips), flips edges toward valence 6
+(4 on the boundary), smooths tangentially and projects every vertex back onto the input
+surface (an AABB tree of the input). Boundary and non-manifold edges, and with
+--feature-angle edges sharper than it, are feature lines: their vertices slide along them and
+corners stay. Attributes are not carried (the vertices are new). Report: num_split,
+num_collapsed, num_flipped, hausdorff_distance (vertex-sampled, both ways, to the input).
+
+Examples:
+  pymesh remesh scan.ply -o even.ply --target-edge-length 0.01
+  pymesh remesh part.obj -o even.obj --target-edge-length 0.5 --feature-angle 40 --iterations 10";
+
+/// Options of `remesh`.
+#[derive(Debug, Args)]
+pub struct RemeshArgs {
+    /// Target edge length L.
+    #[arg(long, short = 'l', value_name = "L")]
+    pub target_edge_length: f64,
+    /// Rounds of split, collapse, flip, smooth, project.
+    #[arg(long, default_value_t = 5, value_name = "N")]
+    pub iterations: usize,
+    /// Dihedral angle in degrees above which an edge is a feature (default: none).
+    #[arg(long, value_name = "DEG")]
+    pub feature_angle: Option<f64>,
+    /// Do not project onto the input surface after smoothing.
+    #[arg(long)]
+    pub no_project: bool,
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}

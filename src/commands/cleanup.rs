@@ -651,9 +651,61 @@ pub fn fix(g: &Global, a: FixArgs) -> Result<Status> {
             }
         }
         let mut fields = Map::new();
+        hausdorff_fields(m, &mesh, &mut fields)?;
         fields.insert("target_length".into(), json!(i.target_length));
         fields.insert("steps".into(), Value::Array(steps));
         fields.insert("skipped".into(), Value::Array(skipped));
+        Ok(Outcome {
+            mesh,
+            info: fields,
+            maps: Vec::new(),
+        })
+    })
+}
+
+/// `hausdorff_distance` (and the two one-sided values, and the ratio to the input's
+/// bbox diagonal) between the input and the output, into `fields`.
+fn hausdorff_fields(input: &Mesh, output: &Mesh, fields: &mut Map<String, Value>) -> Result<()> {
+    let (a, b) = pymesh_algo::spatial::vertex_hausdorff(input, output)?;
+    let diagonal = input
+        .bbox()
+        .map(|(lo, hi)| {
+            lo.iter()
+                .zip(&hi)
+                .map(|(x, y)| (y - x) * (y - x))
+                .sum::<f64>()
+                .sqrt()
+        })
+        .unwrap_or(0.0);
+    let h = a.max(b);
+    fields.insert("hausdorff_distance".into(), json!(h));
+    fields.insert("hausdorff_input_to_output".into(), json!(a));
+    fields.insert("hausdorff_output_to_input".into(), json!(b));
+    if diagonal > 0.0 {
+        fields.insert("hausdorff_relative".into(), json!(h / diagonal));
+    }
+    Ok(())
+}
+
+pub fn remesh(g: &Global, a: RemeshArgs) -> Result<Status> {
+    let params = pymesh_algo::remesh::RemeshParams {
+        target_edge_length: a.target_edge_length,
+        iterations: a.iterations,
+        feature_angle: a.feature_angle,
+        project: !a.no_project,
+    };
+    run_op(g, "remesh", &a.io, |m| {
+        let (mesh, i) = pymesh_algo::remesh::remesh(m, &params)?;
+        let mut fields = info(&[
+            ("target_edge_length", json!(params.target_edge_length)),
+            ("iterations", json!(i.iterations)),
+            ("num_split", json!(i.num_split)),
+            ("num_collapsed", json!(i.num_collapsed)),
+            ("num_flipped", json!(i.num_flipped)),
+            ("num_feature_edges", json!(i.num_feature_edges)),
+            ("num_fixed_vertices", json!(i.num_fixed_vertices)),
+        ]);
+        hausdorff_fields(m, &mesh, &mut fields)?;
         Ok(Outcome {
             mesh,
             info: fields,

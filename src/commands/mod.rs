@@ -43,6 +43,7 @@ pub fn run(cli: Cli) -> Result<Status> {
         Command::RemoveDegeneratedTriangles(args) => cleanup::remove_degenerated(g, args),
         Command::RemoveObtuseTriangles(args) => cleanup::remove_obtuse(g, args),
         Command::Fix(args) => cleanup::fix(g, args),
+        Command::Remesh(args) => cleanup::remesh(g, args),
         Command::Split(args) => cleanup::split(g, args),
         Command::Subdivide(args) => cleanup::subdivide(g, args),
         Command::QuadToTri(args) => cleanup::quad_to_tri(g, args),

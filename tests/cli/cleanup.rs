@@ -561,6 +561,56 @@ fn fix_keeps_closed_manifolds_and_their_genus() {
             "{name}"
         );
         assert_eq!(r["skipped"].as_array().unwrap().len(), 2);
+        let h = r["hausdorff_relative"].as_f64().unwrap();
+        eprintln!("fix --detail low {name}: hausdorff {h:.5} of the diagonal");
+        assert!(h <= 0.01, "{name}: Hausdorff {h} of the diagonal");
         assert!(r["steps"].as_array().unwrap().len() >= 7);
     }
+}
+
+#[test]
+fn remesh_reaches_the_target_length_on_the_input_surface() {
+    let d = tmp();
+    let ball = d.path().join("ball.ply");
+    ok(&[
+        "generate",
+        "icosphere",
+        "--refinement-order",
+        "3",
+        "-o",
+        s(&ball),
+    ]);
+    let o = d.path().join("even.ply");
+    let r = report(&[
+        "remesh",
+        s(&ball),
+        "-o",
+        s(&o),
+        "--target-edge-length",
+        "0.1",
+    ]);
+    let m = read(&o);
+    let c = pymesh_core::topology::surface_checks(&m);
+    assert!(c.closed && c.edge_manifold && c.oriented);
+    assert_eq!(c.euler_characteristic, 2);
+    assert!(
+        r["hausdorff_output_to_input"].as_f64().unwrap() < 1e-9,
+        "on the input"
+    );
+    assert!(r["hausdorff_distance"].as_f64().unwrap() < 0.05);
+    let p = |v: u32| &m.vertices[3 * v as usize..3 * v as usize + 3];
+    let (mut sum, mut n) = (0.0, 0);
+    for f in m.faces.chunks_exact(3) {
+        for j in 0..3 {
+            sum += p(f[j])
+                .iter()
+                .zip(p(f[(j + 1) % 3]))
+                .map(|(x, y)| (x - y) * (x - y))
+                .sum::<f64>()
+                .sqrt();
+            n += 1;
+        }
+    }
+    let mean = sum / f64::from(n);
+    assert!((mean - 0.1).abs() < 0.015, "mean edge {mean}");
 }

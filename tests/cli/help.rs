@@ -28,6 +28,7 @@ const COMMANDS: &[&[&str]] = &[
     &["collapse"],
     &["split"],
     &["fix"],
+    &["remesh"],
     &["remove-degenerated-triangles"],
     &["remove-obtuse-triangles"],
     &["subdivide"],

@@ -62,8 +62,6 @@ impl Surface {
 
     /// Adds a vertex at `p` on the segment uw (`p ≈ (1 − t)·u + t·w`, which is how
     /// its attributes are interpolated).
-    // No caller since the splits moved out of the collapse; kept for the next edit.
-    #[allow(dead_code)]
     pub fn add_vertex(&mut self, p: P3, u: u32, w: u32, t: f64) -> u32 {
         let id = self.pos.len() as u32;
         self.pos.push(p);

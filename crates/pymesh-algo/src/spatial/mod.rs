@@ -5,5 +5,7 @@
 //! Points are `[f64; 3]`; a 2D mesh is read with z = 0.
 
 pub mod aabb;
+pub mod hausdorff;
 
 pub use aabb::{AabbTree, ClosestPoint, closest_point_on_triangle};
+pub use hausdorff::vertex_hausdorff;
