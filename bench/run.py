@@ -1139,6 +1139,7 @@ def run_workload(w, exe, runs, skip_pymesh=False):
             mb_per_s(res, who)
             if w.elem_rate and p.get("elems"):
                 res["elems_per_s"] = p["elems"] / res["best"]
+                res["elem_unit"] = w.elem_rate
         except Exception as e:  # a failing tool gets "ERR", the run goes on
             res = {"best": None, "error": ("%s: %s" % (type(e).__name__, e)).splitlines()[0][:200]}
         return res
@@ -1204,7 +1205,7 @@ def cell(res):
     if res.get("mb_per_s"):
         s += ", %.0f MB/s" % res["mb_per_s"]
     if res.get("elems_per_s"):
-        s += ", %.2f Mtet/s" % (res["elems_per_s"] / 1e6)
+        s += ", %.2f M%s/s" % (res["elems_per_s"] / 1e6, res.get("elem_unit", "tet"))
     return s
 
 
