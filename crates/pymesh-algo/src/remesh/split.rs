@@ -77,12 +77,16 @@ pub fn split_long_edges(mesh: &Mesh, max_edge_length: f64) -> Result<(Mesh, Vec<
     }
     let mut cur = surface_part(mesh);
     let mut map: Vec<u32> = (0..mesh.num_faces() as u32).collect();
+    // Only faces a pass re-triangulated can have a long edge in the next pass: the
+    // others' edges were all short, and an edge they share keeps its length.
+    let mut active = vec![true; mesh.num_faces()];
     for _ in 0..MAX_SPLIT_PASSES {
-        match split_pass(&cur, max_edge_length)? {
+        match split_pass(&cur, &active, max_edge_length)? {
             None => break,
-            Some((next, parent)) => {
+            Some((next, parent, made)) => {
                 map = parent.iter().map(|&p| map[p as usize]).collect();
                 cur = next;
+                active = made;
             }
         }
     }
@@ -100,16 +104,18 @@ fn dist(m: &Mesh, a: u32, b: u32) -> f64 {
         .sqrt()
 }
 
-/// One pass; `None` when no edge is longer than `limit`. Returns the new mesh
-/// (vertex attributes carried) and each new face's parent.
-fn split_pass(m: &Mesh, limit: f64) -> Result<Option<(Mesh, Vec<u32>)>, AlgoError> {
-    let table = EdgeTable::new(m);
+/// One pass over the `active` faces; `None` when none has an edge longer than
+/// `limit`. Returns the new mesh (vertex attributes carried), each new face's
+/// parent, and which new faces were re-triangulated.
+type Pass = (Mesh, Vec<u32>, Vec<bool>);
+fn split_pass(m: &Mesh, active: &[bool], limit: f64) -> Result<Option<Pass>, AlgoError> {
+    let (edges, side_edge) = edges_of(m, active);
     let nv = m.num_vertices();
     let d = m.dim;
     // Pieces per edge: (first new vertex, number of pieces).
-    let mut pieces = vec![(0u32, 1u64); table.len()];
+    let mut pieces = vec![(0u32, 1u64); edges.len()];
     let mut total = nv as u64;
-    for (e, &[a, b]) in table.edges.iter().enumerate() {
+    for (e, &[a, b]) in edges.iter().enumerate() {
         let len = dist(m, a, b);
         if len > limit {
             let k = (len / limit).ceil();
@@ -128,7 +134,7 @@ fn split_pass(m: &Mesh, limit: f64) -> Result<Option<(Mesh, Vec<u32>)>, AlgoErro
     }
     // New vertices: positions and vertex attributes interpolated alike.
     let mut params: Vec<(u32, u32, f64)> = Vec::with_capacity((total as usize) - nv);
-    for (e, &[a, b]) in table.edges.iter().enumerate() {
+    for (e, &[a, b]) in edges.iter().enumerate() {
         let k = pieces[e].1;
         for i in 1..k {
             params.push((a, b, i as f64 / k as f64));
@@ -146,12 +152,9 @@ fn split_pass(m: &Mesh, limit: f64) -> Result<Option<(Mesh, Vec<u32>)>, AlgoErro
         out
     };
     let vertices = lerp(&m.vertices, d);
-    // The interior points of side u → v, in that direction.
-    let side = |u: u32, v: u32| -> Vec<u32> {
-        let Ok(e) = table.edges.binary_search(&[u.min(v), u.max(v)]) else {
-            return Vec::new();
-        };
-        let (first, k) = pieces[e];
+    // The interior points of side u → v (side `s` of the faces), in that direction.
+    let side = |s: usize, u: u32, v: u32| -> Vec<u32> {
+        let (first, k) = pieces[side_edge[s] as usize];
         let mut pts: Vec<u32> = (0..k.saturating_sub(1) as u32).map(|i| first + i).collect();
         if u > v {
             pts.reverse();
@@ -160,16 +163,20 @@ fn split_pass(m: &Mesh, limit: f64) -> Result<Option<(Mesh, Vec<u32>)>, AlgoErro
     };
     let mut faces = Vec::with_capacity(m.faces.len());
     let mut parent = Vec::with_capacity(m.num_faces());
+    let mut made = Vec::with_capacity(m.num_faces());
     for (fi, f) in m.face_iter().enumerate() {
-        let sides: [Vec<u32>; 3] = std::array::from_fn(|k| side(f[k], f[(k + 1) % 3]));
-        if sides.iter().all(|s| s.is_empty()) {
+        if !active[fi] || (0..3).all(|k| pieces[side_edge[3 * fi + k] as usize].1 == 1) {
             faces.extend_from_slice(f);
             parent.push(fi as u32);
+            made.push(false);
             continue;
         }
+        let sides: [Vec<u32>; 3] = std::array::from_fn(|k| side(3 * fi + k, f[k], f[(k + 1) % 3]));
         let before = faces.len();
         zipper(f, &sides, &vertices, d, &mut faces);
-        parent.extend(std::iter::repeat_n(fi as u32, (faces.len() - before) / 3));
+        let n = (faces.len() - before) / 3;
+        parent.extend(std::iter::repeat_n(fi as u32, n));
+        made.extend(std::iter::repeat_n(true, n));
     }
     let mut out = Mesh {
         dim: d,
@@ -186,7 +193,37 @@ fn split_pass(m: &Mesh, limit: f64) -> Result<Option<(Mesh, Vec<u32>)>, AlgoErro
             );
         }
     }
-    Ok(Some((out, parent)))
+    Ok(Some((out, parent, made)))
+}
+
+/// The unique edges `[min, max]` of the active triangles, sorted, and the edge of
+/// each of their sides (side k of face f, from corner k to k+1, at `3f + k`; the
+/// sides of inactive faces point at edge 0 and are not read). Keys are sorted in
+/// parallel; the result does not depend on the thread count.
+fn edges_of(m: &Mesh, active: &[bool]) -> (Vec<[u32; 2]>, Vec<u32>) {
+    use rayon::prelude::*;
+    let nf = m.num_faces();
+    let mut keyed: Vec<(u64, u32)> = (0..3 * nf)
+        .into_par_iter()
+        .filter(|s| active[s / 3])
+        .map(|s| {
+            let (f, k) = (s / 3, s % 3);
+            let (a, b) = (m.faces[3 * f + k], m.faces[3 * f + (k + 1) % 3]);
+            ((u64::from(a.min(b)) << 32) | u64::from(a.max(b)), s as u32)
+        })
+        .collect();
+    keyed.par_sort_unstable();
+    let mut edges: Vec<[u32; 2]> = Vec::new();
+    let mut side_edge = vec![0u32; 3 * nf];
+    let mut last = u64::MAX;
+    for &(key, s) in &keyed {
+        if key != last {
+            edges.push([(key >> 32) as u32, key as u32]);
+            last = key;
+        }
+        side_edge[s as usize] = (edges.len() - 1) as u32;
+    }
+    (edges, side_edge)
 }
 
 /// Triangulates face `f` whose side `k` (from `f[k]` to `f[k+1]`) carries the
@@ -271,7 +308,16 @@ impl Ord for Length {
 /// first (ties: larger endpoint key first), in place; `map` follows the faces.
 /// A no-op when no edge is too long.
 fn bisect_long_edges(m: &mut Mesh, map: &mut Vec<u32>, limit: f64) -> Result<(), AlgoError> {
+    use rayon::prelude::*;
     let d = m.dim;
+    // Usually the passes left nothing long: one parallel scan says so.
+    let any_long = m
+        .faces
+        .par_chunks_exact(3)
+        .any(|f| (0..3).any(|k| dist(m, f[k], f[(k + 1) % 3]) > limit));
+    if !any_long {
+        return Ok(());
+    }
     let sorted = |a: u32, b: u32| [a.min(b), a.max(b)];
     let mut heap: BinaryHeap<(Length, [u32; 2])> = BinaryHeap::new();
     let table = EdgeTable::new(m);
