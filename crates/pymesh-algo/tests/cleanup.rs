@@ -632,3 +632,38 @@ fn collapse_refuses_bad_parameters() {
     };
     assert!(collapse_short_edges(&quads, &CollapseParams::default()).is_err());
 }
+
+#[test]
+fn collapse_carries_attributes_from_the_surviving_elements() {
+    let mut m = bumpy_sphere(3, 9);
+    let ids: Vec<f64> = (0..m.num_faces()).map(|f| f as f64).collect();
+    let vids: Vec<f64> = (0..m.num_vertices()).map(|v| v as f64).collect();
+    m.attributes
+        .insert("fid".into(), Attribute::new(Domain::Face, 1, ids));
+    m.attributes
+        .insert("vid".into(), Attribute::new(Domain::Vertex, 1, vids));
+    let (out, info) = collapse_short_edges(
+        &m,
+        &CollapseParams {
+            rel_threshold: Some(0.8),
+            ..CollapseParams::default()
+        },
+    )
+    .unwrap();
+    assert!(info.num_edge_collapsed > 0);
+    // Face rows are their source face's.
+    let fid = &out.attributes["fid"].values;
+    let want: Vec<f64> = info.face_sources.iter().map(|&f| f64::from(f)).collect();
+    assert_eq!(fid, &want);
+    // Vertex rows are an input vertex's, each used once.
+    let vid = &out.attributes["vid"].values;
+    assert_eq!(vid.len(), out.num_vertices());
+    let mut seen = vid.clone();
+    seen.sort_by(f64::total_cmp);
+    seen.dedup();
+    assert_eq!(seen.len(), vid.len());
+    assert!(
+        vid.iter()
+            .all(|&v| v >= 0.0 && (v as usize) < m.num_vertices())
+    );
+}
