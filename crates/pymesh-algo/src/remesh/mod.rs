@@ -106,6 +106,40 @@ impl Means {
     }
 }
 
+/// The unique edges `[min, max]` of the triangles (of the `active` ones, when
+/// given), sorted; how many face sides use each; and the edge of each side (side k
+/// of face f, from corner k to k+1, at `3f + k`; sides of inactive faces point at
+/// edge 0 and must not be read). One parallel sort of the side keys: the result
+/// does not depend on the thread count.
+pub(crate) fn side_edges(m: &Mesh, active: Option<&[bool]>) -> (Vec<[u32; 2]>, Vec<u32>, Vec<u32>) {
+    use rayon::prelude::*;
+    let nf = m.num_faces();
+    let mut keyed: Vec<(u64, u32)> = (0..3 * nf)
+        .into_par_iter()
+        .filter(|s| active.is_none_or(|a| a[s / 3]))
+        .map(|s| {
+            let (f, k) = (s / 3, s % 3);
+            let (a, b) = (m.faces[3 * f + k], m.faces[3 * f + (k + 1) % 3]);
+            ((u64::from(a.min(b)) << 32) | u64::from(a.max(b)), s as u32)
+        })
+        .collect();
+    keyed.par_sort_unstable();
+    let mut edges: Vec<[u32; 2]> = Vec::new();
+    let mut uses: Vec<u32> = Vec::new();
+    let mut side_edge = vec![0u32; 3 * nf];
+    let mut last = u64::MAX;
+    for &(key, s) in &keyed {
+        if key != last {
+            edges.push([(key >> 32) as u32, key as u32]);
+            uses.push(0);
+            last = key;
+        }
+        *uses.last_mut().expect("pushed above") += 1;
+        side_edge[s as usize] = (edges.len() - 1) as u32;
+    }
+    (edges, uses, side_edge)
+}
+
 /// Fails when `n` vertices do not fit the index type or the output cap.
 pub(crate) fn check_count(name: &'static str, what: &str, n: u64) -> Result<(), AlgoError> {
     if n > MAX_OUTPUT || n > u32::MAX as u64 {

@@ -109,7 +109,7 @@ fn dist(m: &Mesh, a: u32, b: u32) -> f64 {
 /// parent, and which new faces were re-triangulated.
 type Pass = (Mesh, Vec<u32>, Vec<bool>);
 fn split_pass(m: &Mesh, active: &[bool], limit: f64) -> Result<Option<Pass>, AlgoError> {
-    let (edges, side_edge) = edges_of(m, active);
+    let (edges, _, side_edge) = super::side_edges(m, Some(active));
     let nv = m.num_vertices();
     let d = m.dim;
     // Pieces per edge: (first new vertex, number of pieces).
@@ -194,36 +194,6 @@ fn split_pass(m: &Mesh, active: &[bool], limit: f64) -> Result<Option<Pass>, Alg
         }
     }
     Ok(Some((out, parent, made)))
-}
-
-/// The unique edges `[min, max]` of the active triangles, sorted, and the edge of
-/// each of their sides (side k of face f, from corner k to k+1, at `3f + k`; the
-/// sides of inactive faces point at edge 0 and are not read). Keys are sorted in
-/// parallel; the result does not depend on the thread count.
-fn edges_of(m: &Mesh, active: &[bool]) -> (Vec<[u32; 2]>, Vec<u32>) {
-    use rayon::prelude::*;
-    let nf = m.num_faces();
-    let mut keyed: Vec<(u64, u32)> = (0..3 * nf)
-        .into_par_iter()
-        .filter(|s| active[s / 3])
-        .map(|s| {
-            let (f, k) = (s / 3, s % 3);
-            let (a, b) = (m.faces[3 * f + k], m.faces[3 * f + (k + 1) % 3]);
-            ((u64::from(a.min(b)) << 32) | u64::from(a.max(b)), s as u32)
-        })
-        .collect();
-    keyed.par_sort_unstable();
-    let mut edges: Vec<[u32; 2]> = Vec::new();
-    let mut side_edge = vec![0u32; 3 * nf];
-    let mut last = u64::MAX;
-    for &(key, s) in &keyed {
-        if key != last {
-            edges.push([(key >> 32) as u32, key as u32]);
-            last = key;
-        }
-        side_edge[s as usize] = (edges.len() - 1) as u32;
-    }
-    (edges, side_edge)
 }
 
 /// Triangulates face `f` whose side `k` (from `f[k]` to `f[k+1]`) carries the

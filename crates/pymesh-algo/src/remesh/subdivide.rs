@@ -1,8 +1,8 @@
 //! PyMesh's `subdivide(mesh, order, method)`: 1 → 4 triangle refinement, with
 //! midpoint ("simple") or Loop positions.
 
-use pymesh_core::topology::EdgeTable;
 use pymesh_core::{Domain, Mesh};
+use rayon::prelude::*;
 
 use super::{Means, check, check_count, surface_part};
 use crate::carry::carry;
@@ -97,28 +97,28 @@ pub fn subdivide(
 
 /// One 1 → 4 refinement of a triangle mesh (vertex attributes carried).
 fn refine(m: &Mesh, method: SubdivisionMethod) -> Result<Mesh, AlgoError> {
-    let table = EdgeTable::new(m);
+    let (edges, uses, side_edge) = super::side_edges(m, None);
     let nv = m.num_vertices();
-    let ne = table.len();
+    let ne = edges.len();
     check_count("order", "vertices", (nv + ne) as u64)?;
-    let edge_vertex = |a: u32, b: u32| -> u32 {
-        let key = [a.min(b), a.max(b)];
-        // Every face side is in the table; the fallback is never taken.
-        (nv + table.edges.binary_search(&key).unwrap_or(0)) as u32
-    };
-    let mut faces = Vec::with_capacity(4 * m.faces.len());
-    for f in m.face_iter() {
-        let (a, b, c) = (f[0], f[1], f[2]);
-        let (ab, bc, ca) = (edge_vertex(a, b), edge_vertex(b, c), edge_vertex(c, a));
-        faces.extend_from_slice(&[a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca]);
-    }
+    let mut faces = vec![0u32; 4 * m.faces.len()];
+    faces
+        .par_chunks_mut(12)
+        .zip(m.faces.par_chunks_exact(3))
+        .enumerate()
+        .for_each(|(fi, (out, f))| {
+            let e = |k: usize| nv as u32 + side_edge[3 * fi + k];
+            let (a, b, c) = (f[0], f[1], f[2]);
+            let (ab, bc, ca) = (e(0), e(1), e(2));
+            out.copy_from_slice(&[a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca]);
+        });
     let mut means = Means::new();
-    for e in &table.edges {
+    for e in &edges {
         means.push(e);
     }
     let vertices = match method {
         SubdivisionMethod::Simple => means.extend(&m.vertices, m.dim),
-        SubdivisionMethod::Loop => loop_positions(m, &table),
+        SubdivisionMethod::Loop => loop_positions(m, &edges, &uses, &side_edge),
     };
     let mut out = Mesh {
         dim: m.dim,
@@ -139,23 +139,22 @@ fn loop_beta(n: usize) -> f64 {
 }
 
 /// Positions of the old vertices (moved) then of the edge vertices, for Loop.
-fn loop_positions(m: &Mesh, table: &EdgeTable) -> Vec<f64> {
+fn loop_positions(m: &Mesh, edges: &[[u32; 2]], uses: &[u32], side_edge: &[u32]) -> Vec<f64> {
     let d = m.dim;
     let nv = m.num_vertices();
-    let ne = table.len();
+    let ne = edges.len();
     let p = |i: u32| &m.vertices[i as usize * d..(i as usize + 1) * d];
     // The vertex opposite each use of each edge (two kept, which is all a smooth edge has).
     let mut opposite = vec![[u32::MAX; 2]; ne];
     let mut seen = vec![0u32; ne];
-    for f in m.face_iter() {
+    for (fi, f) in m.face_iter().enumerate() {
         for k in 0..3 {
-            let (a, b, c) = (f[k], f[(k + 1) % 3], f[(k + 2) % 3]);
-            if let Ok(e) = table.edges.binary_search(&[a.min(b), a.max(b)]) {
-                if (seen[e] as usize) < 2 {
-                    opposite[e][seen[e] as usize] = c;
-                }
-                seen[e] += 1;
+            let c = f[(k + 2) % 3];
+            let e = side_edge[3 * fi + k] as usize;
+            if (seen[e] as usize) < 2 {
+                opposite[e][seen[e] as usize] = c;
             }
+            seen[e] += 1;
         }
     }
     // Neighbour sums over all edges and over crease edges, in sorted edge order.
@@ -163,11 +162,11 @@ fn loop_positions(m: &Mesh, table: &EdgeTable) -> Vec<f64> {
     let mut sum = vec![0.0; nv * d];
     let mut creases = vec![0usize; nv];
     let mut crease_sum = vec![0.0; nv * d];
-    for (e, &[a, b]) in table.edges.iter().enumerate() {
+    for (e, &[a, b]) in edges.iter().enumerate() {
         if a == b {
             continue;
         }
-        let crease = table.uses[e] != 2;
+        let crease = uses[e] != 2;
         for (v, w) in [(a, b), (b, a)] {
             let (v, pw) = (v as usize, p(w));
             valence[v] += 1;
@@ -200,9 +199,9 @@ fn loop_positions(m: &Mesh, table: &EdgeTable) -> Vec<f64> {
             out.push(x);
         }
     }
-    for (e, &[a, b]) in table.edges.iter().enumerate() {
+    for (e, &[a, b]) in edges.iter().enumerate() {
         let (pa, pb) = (p(a), p(b));
-        let smooth = table.uses[e] == 2 && a != b && opposite[e][1] != u32::MAX;
+        let smooth = uses[e] == 2 && a != b && opposite[e][1] != u32::MAX;
         for c in 0..d {
             let x = if smooth {
                 let (pc, pd) = (p(opposite[e][0]), p(opposite[e][1]));
