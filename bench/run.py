@@ -1092,6 +1092,27 @@ _cleanup_workload(
     "one Loop step, 1M -> 4.2M faces; elements/s counts input faces (x4 for output faces). "
     "Target 20 M output faces/s")
 
+REMESH_L = 0.005           # about the torus's mean edge length
+REMESH_ITERATIONS = 5
+
+
+def _prep_remesh():
+    p = _prep_torus_op("remesh")()
+    p["elems"] = p["elems"] * REMESH_ITERATIONS  # triangle-iterations
+    return p
+
+
+_cleanup_workload(
+    "cleanup/remesh-torus-1M", _prep_remesh,
+    lambda p: ["remesh", p["path"], "-o", p["out"], "--target-edge-length", str(REMESH_L),
+               "--iterations", str(REMESH_ITERATIONS)],
+    {"pymeshlab": _pml_filter("meshing_isotropic_explicit_remeshing",
+                              iterations=REMESH_ITERATIONS,
+                              targetlen=lambda: _pymeshlab().PureValue(REMESH_L))},
+    "isotropic remeshing to L = %g, %d iterations; the rate counts triangle-iterations "
+    "(1 / rate = time per triangle per iteration; target <= 2 us, i.e. >= 0.5 M/s)"
+    % (REMESH_L, REMESH_ITERATIONS),
+    elem_rate="tri-iter")
 
 # ----------------------------------------------------------------------------------------------
 # Running and reporting
