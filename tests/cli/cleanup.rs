@@ -614,3 +614,51 @@ fn remesh_reaches_the_target_length_on_the_input_surface() {
     let mean = sum / f64::from(n);
     assert!((mean - 0.1).abs() < 0.015, "mean edge {mean}");
 }
+
+#[test]
+fn outputs_are_identical_for_any_thread_count() {
+    let d = tmp();
+    let ball = d.path().join("ball.ply");
+    ok(&[
+        "generate",
+        "icosphere",
+        "--refinement-order",
+        "3",
+        "-o",
+        s(&ball),
+    ]);
+    let runs: &[&[&str]] = &[
+        &["remove-duplicated-vertices", "--tol", "0"],
+        &["remove-duplicated-vertices", "--tol", "0.05"],
+        &["remove-duplicated-faces"],
+        &["collapse", "--rel-threshold", "0.8"],
+        &["split", "--max-edge-length", "0.05"],
+        &["subdivide", "--method", "loop", "--order", "2"],
+        &["remove-obtuse-triangles", "--max-angle", "95"],
+        &["remesh", "--target-edge-length", "0.08"],
+        &["fix", "--detail", "low"],
+    ];
+    for args in runs {
+        let mut outputs = Vec::new();
+        for j in ["1", "2", "3"] {
+            // The same paths each time: the report names its output.
+            let o = d.path().join("out.ply");
+            let r = d.path().join("r.json");
+            let out = pymesh()
+                .args(["-j", j, args[0], s(&ball), "-o", s(&o), "--report", s(&r)])
+                .args(&args[1..])
+                .output()
+                .unwrap();
+            assert!(
+                out.status.success(),
+                "{args:?}: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+            outputs.push((std::fs::read(&o).unwrap(), std::fs::read(&r).unwrap()));
+        }
+        assert!(
+            outputs.windows(2).all(|w| w[0] == w[1]),
+            "{args:?} differs between -j 1, 2, 3"
+        );
+    }
+}
