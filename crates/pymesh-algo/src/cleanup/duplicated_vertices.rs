@@ -7,8 +7,7 @@ use pymesh_core::Mesh;
 use pymesh_core::weld::{key64, weld};
 use rayon::prelude::*;
 
-use super::{from_raw, like};
-use crate::carry;
+use super::{from_raw, renumber_vertices};
 use crate::{AlgoError, invalid};
 
 /// What [`remove_duplicated_vertices`] did.
@@ -67,19 +66,7 @@ pub fn remove_duplicated_vertices(
     } else {
         number_groups(&grid_groups(mesh, tol, importance))
     };
-    let d = mesh.dim;
-    let mut out = like(mesh);
-    out.vertices = kept
-        .iter()
-        .flat_map(|&v| {
-            mesh.vertices[v as usize * d..(v as usize + 1) * d]
-                .iter()
-                .copied()
-        })
-        .collect();
-    out.faces = mesh.faces.iter().map(|&i| index_map[i as usize]).collect();
-    out.voxels = mesh.voxels.iter().map(|&i| index_map[i as usize]).collect();
-    carry::carry_all(mesh, &mut out, Some(&kept), None, None);
+    let out = renumber_vertices(mesh, &kept, &index_map);
     let info = DuplicatedVertexInfo {
         num_vertex_merged: nv - kept.len(),
         index_map,

@@ -4,9 +4,8 @@
 use pymesh_core::topology::referenced_vertices;
 use pymesh_core::{Domain, Mesh, volume};
 
-use super::{from_raw, like};
+use super::{from_raw, like, renumber_vertices};
 use crate::AlgoError;
-use crate::carry;
 
 /// What [`remove_isolated_vertices`] did.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -30,19 +29,7 @@ pub fn remove_isolated_vertices(mesh: &Mesh) -> (Mesh, IsolatedInfo) {
             ori.push(v as u32);
         }
     }
-    let d = mesh.dim;
-    let mut out = like(mesh);
-    out.vertices = ori
-        .iter()
-        .flat_map(|&v| {
-            mesh.vertices[v as usize * d..(v as usize + 1) * d]
-                .iter()
-                .copied()
-        })
-        .collect();
-    out.faces = mesh.faces.iter().map(|&i| new_index[i as usize]).collect();
-    out.voxels = mesh.voxels.iter().map(|&i| new_index[i as usize]).collect();
-    carry::carry_all(mesh, &mut out, Some(&ori), None, None);
+    let out = renumber_vertices(mesh, &ori, &new_index);
     let info = IsolatedInfo {
         num_vertex_removed: used.len() - ori.len(),
         ori_vertex_index: ori,

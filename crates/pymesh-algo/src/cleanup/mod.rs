@@ -41,6 +41,30 @@ pub(crate) fn like(mesh: &Mesh) -> Mesh {
     }
 }
 
+/// `mesh` with its vertices renumbered: output vertex j is input vertex `kept[j]`,
+/// every face and voxel index i becomes `index_map[i]`; vertex attribute rows
+/// follow `kept`, face and voxel attributes are unchanged.
+pub(crate) fn renumber_vertices(mesh: &Mesh, kept: &[u32], index_map: &[u32]) -> Mesh {
+    let mut out = like(mesh);
+    out.vertices = pick_vertices(mesh, kept);
+    out.faces = mesh.faces.iter().map(|&i| index_map[i as usize]).collect();
+    out.voxels = mesh.voxels.iter().map(|&i| index_map[i as usize]).collect();
+    crate::carry::carry_all(mesh, &mut out, Some(kept), None, None);
+    out
+}
+
+/// The coordinates of vertices `kept` of `mesh`, in that order: #kept × dim.
+pub(crate) fn pick_vertices(mesh: &Mesh, kept: &[u32]) -> Vec<f64> {
+    let d = mesh.dim;
+    kept.iter()
+        .flat_map(|&v| {
+            mesh.vertices[v as usize * d..(v as usize + 1) * d]
+                .iter()
+                .copied()
+        })
+        .collect()
+}
+
 /// The mesh built from raw arrays (#V × dim vertices, #F × k faces), checked.
 pub(crate) fn from_raw(
     dim: usize,

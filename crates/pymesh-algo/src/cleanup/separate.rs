@@ -115,7 +115,6 @@ pub fn separate_mesh(mesh: &Mesh, connectivity: Connectivity) -> Result<Vec<Comp
     for (e, &l) in labels.iter().enumerate() {
         members[l as usize].push(e as u32);
     }
-    let d = mesh.dim;
     let (all, k) = match domain {
         Domain::Voxel => (&mesh.voxels, mesh.vertex_per_voxel),
         _ => (&mesh.faces, mesh.vertex_per_face),
@@ -136,14 +135,7 @@ pub fn separate_mesh(mesh: &Mesh, connectivity: Connectivity) -> Result<Vec<Comp
             new_index[v as usize] = j as u32;
         }
         let mut m = like(mesh);
-        m.vertices = used
-            .iter()
-            .flat_map(|&v| {
-                mesh.vertices[v as usize * d..(v as usize + 1) * d]
-                    .iter()
-                    .copied()
-            })
-            .collect();
+        m.vertices = super::pick_vertices(mesh, &used);
         let remapped: Vec<u32> = elems
             .iter()
             .flat_map(|&e| element(e).iter().map(|&v| new_index[v as usize]))

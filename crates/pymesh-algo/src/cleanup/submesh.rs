@@ -103,16 +103,8 @@ pub fn submesh(
     for (j, &v) in used.iter().enumerate() {
         new_index[v as usize] = j as u32;
     }
-    let d = mesh.dim;
     let mut out = like(mesh);
-    out.vertices = used
-        .iter()
-        .flat_map(|&v| {
-            mesh.vertices[v as usize * d..(v as usize + 1) * d]
-                .iter()
-                .copied()
-        })
-        .collect();
+    out.vertices = super::pick_vertices(mesh, &used);
     let remapped: Vec<u32> = kept
         .iter()
         .flat_map(|&e| element(e as usize).iter().map(|&v| new_index[v as usize]))
