@@ -7,7 +7,7 @@ use std::time::Instant;
 
 use anyhow::{Result, anyhow, bail};
 use pymesh_algo::cleanup::{self, Connectivity};
-use pymesh_core::{Attribute, Domain, Mesh};
+use pymesh_core::{Domain, Mesh};
 use pymesh_io::Data;
 use serde_json::{Map, Value, json};
 
@@ -348,7 +348,7 @@ pub fn separate(g: &Global, a: SeparateArgs) -> Result<Status> {
             let mut mesh = m.clone();
             mesh.attributes.insert(
                 "component_index".into(),
-                Attribute::new(domain, 1, labels.iter().map(|&l| f64::from(l)).collect()),
+                pymesh_algo::carry::index_attribute(domain, &labels),
             );
             Ok(Outcome {
                 mesh,

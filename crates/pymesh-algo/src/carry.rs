@@ -6,6 +6,12 @@
 
 use pymesh_core::{Attribute, Domain, Mesh};
 
+/// An index map stored as a one-column attribute of `domain` (PyMesh keeps
+/// `ori_*`, `*_sources` and `component_index` as float attributes).
+pub fn index_attribute(domain: Domain, indices: &[u32]) -> Attribute {
+    Attribute::new(domain, 1, indices.iter().map(|&i| f64::from(i)).collect())
+}
+
 /// Rows `sources[i]` of `attr`, in that order: #sources × width.
 pub fn pick_rows(attr: &Attribute, sources: &[u32]) -> Vec<f64> {
     let w = attr.width;

@@ -435,11 +435,7 @@ pub fn collapse_short_edges(
     let (mut out, face_sources) = c.s.to_mesh(mesh);
     out.attributes.insert(
         "face_sources".into(),
-        pymesh_core::Attribute::new(
-            pymesh_core::Domain::Face,
-            1,
-            face_sources.iter().map(|&x| f64::from(x)).collect(),
-        ),
+        crate::carry::index_attribute(pymesh_core::Domain::Face, &face_sources),
     );
     Ok((
         out,

@@ -2,6 +2,7 @@
 
 use pymesh_core::{Attribute, Domain, Mesh};
 
+use crate::carry::index_attribute;
 use crate::{AlgoError, invalid};
 
 /// Where each element of [`merge_meshes`]'s output came from: the index of its
@@ -117,21 +118,20 @@ pub fn merge_meshes(meshes: &[&Mesh]) -> Result<(Mesh, MergeInfo, Vec<String>), 
             _ => dropped.push(name.clone()),
         }
     }
-    let as_f64 = |s: &[u32]| s.iter().map(|&x| f64::from(x)).collect::<Vec<f64>>();
     out.attributes.insert(
         "vertex_sources".into(),
-        Attribute::new(Domain::Vertex, 1, as_f64(&info.vertex_sources)),
+        index_attribute(Domain::Vertex, &info.vertex_sources),
     );
     if !out.faces.is_empty() {
         out.attributes.insert(
             "face_sources".into(),
-            Attribute::new(Domain::Face, 1, as_f64(&info.face_sources)),
+            index_attribute(Domain::Face, &info.face_sources),
         );
     }
     if !out.voxels.is_empty() {
         out.attributes.insert(
             "voxel_sources".into(),
-            Attribute::new(Domain::Voxel, 1, as_f64(&info.voxel_sources)),
+            index_attribute(Domain::Voxel, &info.voxel_sources),
         );
     }
     Ok((out, info, dropped))

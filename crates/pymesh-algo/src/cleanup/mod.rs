@@ -53,6 +53,55 @@ pub(crate) fn renumber_vertices(mesh: &Mesh, kept: &[u32], index_map: &[u32]) ->
     out
 }
 
+/// The elements `elems` of `mesh` (its voxels when `domain` is `Voxel`, else its
+/// faces) with the vertices they use, in index order (returned beside the mesh).
+/// Vertex and element attribute rows follow; a volume part's faces are the
+/// boundary of its own voxels (face attributes are then dropped). `scratch` holds
+/// `u32::MAX` for every vertex on entry and again on return, so many small parts
+/// cost their own size, not #V each.
+pub(crate) fn extract(
+    mesh: &Mesh,
+    domain: pymesh_core::Domain,
+    elems: &[u32],
+    scratch: &mut [u32],
+) -> (Mesh, Vec<u32>) {
+    use pymesh_core::{Domain, volume};
+    let (all, k) = match domain {
+        Domain::Voxel => (&mesh.voxels, mesh.vertex_per_voxel),
+        _ => (&mesh.faces, mesh.vertex_per_face),
+    };
+    let element = |e: u32| &all[e as usize * k..(e as usize + 1) * k];
+    let mut used: Vec<u32> = elems
+        .iter()
+        .flat_map(|&e| element(e).iter().copied())
+        .collect();
+    used.sort_unstable();
+    used.dedup();
+    for (j, &v) in used.iter().enumerate() {
+        scratch[v as usize] = j as u32;
+    }
+    let mut m = like(mesh);
+    m.vertices = pick_vertices(mesh, &used);
+    let remapped: Vec<u32> = elems
+        .iter()
+        .flat_map(|&e| element(e).iter().map(|&v| scratch[v as usize]))
+        .collect();
+    for &v in &used {
+        scratch[v as usize] = u32::MAX;
+    }
+    if domain == Domain::Voxel {
+        m.voxels = remapped;
+        m.faces = volume::boundary_faces(&m.voxels, m.vertex_per_voxel);
+        m.vertex_per_face = if m.vertex_per_voxel == 4 { 3 } else { 4 };
+        crate::carry::carry(mesh, &mut m, Domain::Vertex, &used);
+        crate::carry::carry(mesh, &mut m, Domain::Voxel, elems);
+    } else {
+        m.faces = remapped;
+        crate::carry::carry_all(mesh, &mut m, Some(&used), Some(elems), None);
+    }
+    (m, used)
+}
+
 /// The coordinates of vertices `kept` of `mesh`, in that order: #kept × dim.
 pub(crate) fn pick_vertices(mesh: &Mesh, kept: &[u32]) -> Vec<f64> {
     let d = mesh.dim;

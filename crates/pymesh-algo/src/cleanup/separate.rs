@@ -1,10 +1,10 @@
 //! `separate_mesh`: split a mesh into its connected components.
 
 use pymesh_core::topology::{UnionFind, face_components, voxel_components};
-use pymesh_core::{Attribute, Domain, Mesh, volume};
+use pymesh_core::{Domain, Mesh};
 
-use super::like;
-use crate::carry;
+use super::extract;
+use crate::carry::index_attribute;
 use crate::{AlgoError, invalid};
 
 /// How elements connect (PyMesh's `connectivity_type`).
@@ -115,56 +115,16 @@ pub fn separate_mesh(mesh: &Mesh, connectivity: Connectivity) -> Result<Vec<Comp
     for (e, &l) in labels.iter().enumerate() {
         members[l as usize].push(e as u32);
     }
-    let (all, k) = match domain {
-        Domain::Voxel => (&mesh.voxels, mesh.vertex_per_voxel),
-        _ => (&mesh.faces, mesh.vertex_per_face),
-    };
-    // Reused across components (reset after each), so many small components
-    // cost their own size, not #V each.
-    let mut new_index = vec![u32::MAX; mesh.num_vertices()];
+    let mut scratch = vec![u32::MAX; mesh.num_vertices()];
     let mut out = Vec::with_capacity(n);
     for elems in members {
-        let element = |e: u32| &all[e as usize * k..(e as usize + 1) * k];
-        let mut used: Vec<u32> = elems
-            .iter()
-            .flat_map(|&e| element(e).iter().copied())
-            .collect();
-        used.sort_unstable();
-        used.dedup();
-        for (j, &v) in used.iter().enumerate() {
-            new_index[v as usize] = j as u32;
-        }
-        let mut m = like(mesh);
-        m.vertices = super::pick_vertices(mesh, &used);
-        let remapped: Vec<u32> = elems
-            .iter()
-            .flat_map(|&e| element(e).iter().map(|&v| new_index[v as usize]))
-            .collect();
-        match domain {
-            Domain::Voxel => {
-                m.voxels = remapped;
-                m.faces = volume::boundary_faces(&m.voxels, m.vertex_per_voxel);
-                m.vertex_per_face = if m.vertex_per_voxel == 4 { 3 } else { 4 };
-                carry::carry(mesh, &mut m, Domain::Vertex, &used);
-                carry::carry(mesh, &mut m, Domain::Voxel, &elems);
-            }
-            _ => {
-                m.faces = remapped;
-                carry::carry_all(mesh, &mut m, Some(&used), Some(&elems), None);
-            }
-        }
-        for &v in &used {
-            new_index[v as usize] = u32::MAX;
-        }
-        let as_f64 = |s: &[u32]| s.iter().map(|&x| f64::from(x)).collect::<Vec<f64>>();
+        let (mut m, used) = extract(mesh, domain, &elems, &mut scratch);
         m.attributes.insert(
             "ori_vertex_index".into(),
-            Attribute::new(Domain::Vertex, 1, as_f64(&used)),
+            index_attribute(Domain::Vertex, &used),
         );
-        m.attributes.insert(
-            "ori_elem_index".into(),
-            Attribute::new(domain, 1, as_f64(&elems)),
-        );
+        m.attributes
+            .insert("ori_elem_index".into(), index_attribute(domain, &elems));
         out.push(Component {
             mesh: m,
             ori_vertex_index: used,

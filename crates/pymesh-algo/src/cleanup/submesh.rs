@@ -1,9 +1,9 @@
 //! `submesh`: extract chosen elements, grown by rings of neighbours.
 
-use pymesh_core::{Attribute, Domain, Mesh, volume};
+use pymesh_core::{Domain, Mesh};
 
-use super::like;
-use crate::carry;
+use super::extract;
+use crate::carry::index_attribute;
 use crate::{AlgoError, invalid};
 
 /// What [`submesh`] kept.
@@ -93,43 +93,18 @@ pub fn submesh(
     let kept: Vec<u32> = (0..n as u32)
         .filter(|&e| ring[e as usize] != u32::MAX)
         .collect();
-    let mut used: Vec<u32> = kept
-        .iter()
-        .flat_map(|&e| element(e as usize).iter().copied())
-        .collect();
-    used.sort_unstable();
-    used.dedup();
-    let mut new_index = vec![u32::MAX; nv];
-    for (j, &v) in used.iter().enumerate() {
-        new_index[v as usize] = j as u32;
-    }
-    let mut out = like(mesh);
-    out.vertices = super::pick_vertices(mesh, &used);
-    let remapped: Vec<u32> = kept
-        .iter()
-        .flat_map(|&e| element(e as usize).iter().map(|&v| new_index[v as usize]))
-        .collect();
+    let mut scratch = vec![u32::MAX; nv];
+    let (mut out, _) = extract(mesh, domain, &kept, &mut scratch);
     let rings: Vec<u32> = kept.iter().map(|&e| ring[e as usize]).collect();
-    if volume {
-        out.voxels = remapped;
-        out.faces = volume::boundary_faces(&out.voxels, out.vertex_per_voxel);
-        out.vertex_per_face = if out.vertex_per_voxel == 4 { 3 } else { 4 };
-        carry::carry(mesh, &mut out, Domain::Vertex, &used);
-        carry::carry(mesh, &mut out, Domain::Voxel, &kept);
-    } else {
-        out.faces = remapped;
-        carry::carry_all(mesh, &mut out, Some(&used), Some(&kept), None);
-    }
-    let as_f64 = |s: &[u32]| s.iter().map(|&x| f64::from(x)).collect::<Vec<f64>>();
     let ori_name = if volume {
         "ori_voxel_index"
     } else {
         "ori_face_index"
     };
     out.attributes
-        .insert(ori_name.into(), Attribute::new(domain, 1, as_f64(&kept)));
+        .insert(ori_name.into(), index_attribute(domain, &kept));
     out.attributes
-        .insert("ring".into(), Attribute::new(domain, 1, as_f64(&rings)));
+        .insert("ring".into(), index_attribute(domain, &rings));
     Ok((
         out,
         SubmeshInfo {
