@@ -22,6 +22,34 @@ fn write(dir: &Path, name: &str, mesh: &Mesh) -> PathBuf {
     p
 }
 
+/// `pymesh generate icosphere --refinement-order ORDER -o PATH`.
+fn icosphere(path: &Path, order: u32) {
+    ok(&[
+        "generate",
+        "icosphere",
+        "--refinement-order",
+        &order.to_string(),
+        "-o",
+        s(path),
+    ]);
+}
+
+/// The length of every face side of a 3D triangle mesh (an interior edge twice).
+fn side_lengths(m: &Mesh) -> Vec<f64> {
+    let p = |v: u32| &m.vertices[3 * v as usize..3 * v as usize + 3];
+    m.faces
+        .chunks_exact(3)
+        .flat_map(|f| (0..3).map(move |j| (f[j], f[(j + 1) % 3])))
+        .map(|(a, b)| {
+            p(a).iter()
+                .zip(p(b))
+                .map(|(x, y)| (x - y) * (x - y))
+                .sum::<f64>()
+                .sqrt()
+        })
+        .collect()
+}
+
 /// Runs `pymesh ARGS --report -` (which must succeed) and parses the report.
 fn report(args: &[&str]) -> Value {
     let out = pymesh()
@@ -129,14 +157,7 @@ fn merge_then_separate_round_trips() {
     let a = d.path().join("a.obj");
     let b = d.path().join("b.obj");
     ok(&["generate", "box", "-o", s(&a)]);
-    ok(&[
-        "generate",
-        "icosphere",
-        "--refinement-order",
-        "1",
-        "-o",
-        s(&b),
-    ]);
+    icosphere(&b, 1);
     let both = d.path().join("both.ply");
     let r = report(&["merge", s(&a), s(&b), "-o", s(&both)]);
     let (ma, mb) = (read(&a), read(&b));
@@ -432,14 +453,7 @@ fn element_conversions_and_refinement() {
     );
 
     let ball = d.path().join("ball.ply");
-    ok(&[
-        "generate",
-        "icosphere",
-        "--refinement-order",
-        "1",
-        "-o",
-        s(&ball),
-    ]);
+    icosphere(&ball, 1);
     let fine = d.path().join("fine.ply");
     let r = report(&[
         "subdivide",
@@ -463,19 +477,8 @@ fn element_conversions_and_refinement() {
         "0.2",
     ]);
     assert!(r["num_output_faces"].as_u64().unwrap() > 80);
-    let m = read(&fine);
-    let p = |v: u32| &m.vertices[3 * v as usize..3 * v as usize + 3];
-    for f in m.faces.chunks_exact(3) {
-        for j in 0..3 {
-            let (a, b) = (p(f[j]), p(f[(j + 1) % 3]));
-            let l = a
-                .iter()
-                .zip(b)
-                .map(|(x, y)| (x - y) * (x - y))
-                .sum::<f64>()
-                .sqrt();
-            assert!(l <= 0.2 * (1.0 + 1e-12), "edge {l}");
-        }
+    for l in side_lengths(&read(&fine)) {
+        assert!(l <= 0.2 * (1.0 + 1e-12), "edge {l}");
     }
     let out = pymesh()
         .args(["tet-to-hex", s(&ball), "-o", s(&back)])
@@ -572,14 +575,7 @@ fn fix_keeps_closed_manifolds_and_their_genus() {
 fn remesh_reaches_the_target_length_on_the_input_surface() {
     let d = tmp();
     let ball = d.path().join("ball.ply");
-    ok(&[
-        "generate",
-        "icosphere",
-        "--refinement-order",
-        "3",
-        "-o",
-        s(&ball),
-    ]);
+    icosphere(&ball, 3);
     let o = d.path().join("even.ply");
     let r = report(&[
         "remesh",
@@ -598,20 +594,8 @@ fn remesh_reaches_the_target_length_on_the_input_surface() {
         "on the input"
     );
     assert!(r["hausdorff_distance"].as_f64().unwrap() < 0.05);
-    let p = |v: u32| &m.vertices[3 * v as usize..3 * v as usize + 3];
-    let (mut sum, mut n) = (0.0, 0);
-    for f in m.faces.chunks_exact(3) {
-        for j in 0..3 {
-            sum += p(f[j])
-                .iter()
-                .zip(p(f[(j + 1) % 3]))
-                .map(|(x, y)| (x - y) * (x - y))
-                .sum::<f64>()
-                .sqrt();
-            n += 1;
-        }
-    }
-    let mean = sum / f64::from(n);
+    let sides = side_lengths(&m);
+    let mean = sides.iter().sum::<f64>() / sides.len() as f64;
     assert!((mean - 0.1).abs() < 0.015, "mean edge {mean}");
 }
 
@@ -619,14 +603,7 @@ fn remesh_reaches_the_target_length_on_the_input_surface() {
 fn outputs_are_identical_for_any_thread_count() {
     let d = tmp();
     let ball = d.path().join("ball.ply");
-    ok(&[
-        "generate",
-        "icosphere",
-        "--refinement-order",
-        "3",
-        "-o",
-        s(&ball),
-    ]);
+    icosphere(&ball, 3);
     let runs: &[&[&str]] = &[
         &["remove-duplicated-vertices", "--tol", "0"],
         &["remove-duplicated-vertices", "--tol", "0.05"],
