@@ -1082,7 +1082,8 @@ _cleanup_workload(
     "cleanup/obtuse-torus-1M", _prep_torus_op("obtuse"),
     lambda p: ["remove-obtuse-triangles", p["path"], "-o", p["out"], "--max-angle", "100"],
     {},
-    "remove_obtuse_triangles above 100 degrees (the torus's inner ring has them). Target 5 Mfaces/s")
+    "remove_obtuse_triangles above 100 degrees: no corner of the torus is that wide, so this "
+    "times the exact check pass over every face. Target 5 Mfaces/s")
 _cleanup_workload(
     "cleanup/loop-torus-1M", _prep_torus_op("loop"),
     lambda p: ["subdivide", p["path"], "-o", p["out"], "--method", "loop", "--order", "1"],
