@@ -77,7 +77,11 @@ impl Dyadic {
         let d = (&den.mantissa).unsigned_abs();
         let shift = (66 + d.bit_len() as i64 - n.bit_len() as i64).max(0) as usize;
         let (q, r) = dashu_int::ops::DivRem::div_rem(n << shift, &d);
-        let q = if r.is_zero() { q } else { q | dashu_int::UBig::ONE };
+        let q = if r.is_zero() {
+            q
+        } else {
+            q | dashu_int::UBig::ONE
+        };
         let f = q.to_f64().value();
         let e = self.exp - den.exp - shift as i64;
         let v = scale_by_power_of_two(f, e);

@@ -56,7 +56,11 @@ pub enum Construction {
     /// An input point.
     Explicit([f64; 3]),
     /// Where the line through `p` and `q` meets `plane` ("LPI").
-    LinePlane { p: [f64; 3], q: [f64; 3], plane: Plane },
+    LinePlane {
+        p: [f64; 3],
+        q: [f64; 3],
+        plane: Plane,
+    },
     /// Where three planes meet ("TPI").
     ThreePlanes([Plane; 3]),
     /// The centroid of three points.
@@ -103,7 +107,9 @@ impl Construction {
                 let ac = wa.clone() * wc.clone();
                 let ab = wa.clone() * wb.clone();
                 let x = |i: usize| {
-                    a[i].clone() * bc.clone() + b[i].clone() * ac.clone() + c[i].clone() * ab.clone()
+                    a[i].clone() * bc.clone()
+                        + b[i].clone() * ac.clone()
+                        + c[i].clone() * ab.clone()
                 };
                 [x(0), x(1), x(2), T::lift(3.0) * ab * wc]
             }
@@ -127,7 +133,7 @@ impl ImplicitPoint {
         let h = construction.homogeneous::<Interval>();
         let approx = [h[0], h[1], h[2]]
             .into_iter()
-            .map(|x| x.div(h[3]))
+            .map(|x| x.checked_div(h[3]))
             .collect::<Option<Vec<_>>>()
             .map(|v| [v[0], v[1], v[2]]);
         let point = ImplicitPoint {
@@ -224,19 +230,23 @@ impl PointRef<'_> {
 /// Sign of `det(b − a, c − a, d − a)` (see [`explicit::orient3d`]): +1 when `d` lies on
 /// the side of the plane `(a, b, c)` its normal `(b − a) × (c − a)` points to.
 pub fn orient3d(a: PointRef, b: PointRef, c: PointRef, d: PointRef) -> i8 {
-    if let (Some(a), Some(b), Some(c), Some(d)) = (a.explicit(), b.explicit(), c.explicit(), d.explicit()) {
+    if let (Some(a), Some(b), Some(c), Some(d)) =
+        (a.explicit(), b.explicit(), c.explicit(), d.explicit())
+    {
         return explicit::orient3d(a, b, c, d);
     }
-    if let (Some(ia), Some(ib), Some(ic), Some(id)) = (a.intervals(), b.intervals(), c.intervals(), d.intervals()) {
-        if let Some(s) = det3(&sub3(&ib, &ia), &sub3(&ic, &ia), &sub3(&id, &ia)).sign() {
-            return s;
-        }
+    if let (Some(ia), Some(ib), Some(ic), Some(id)) =
+        (a.intervals(), b.intervals(), c.intervals(), d.intervals())
+        && let Some(s) = det3(&sub3(&ib, &ia), &sub3(&ic, &ia), &sub3(&id, &ia)).sign()
+    {
+        return s;
     }
     if let (Some(pa), Some(pb), Some(pc)) = (a.explicit(), b.explicit(), c.explicit()) {
         // The plane through three input points: sign(n · X − (n · a) W) · sign(W).
         let (n, off) = Plane::Triangle([pa, pb, pc]).equation::<Dyadic>();
         let h = d.exact();
-        let s = (dot3(&n, &[h[0].clone(), h[1].clone(), h[2].clone()]) - off * h[3].clone()).signum();
+        let s =
+            (dot3(&n, &[h[0].clone(), h[1].clone(), h[2].clone()]) - off * h[3].clone()).signum();
         return s * h[3].signum();
     }
     let rows = [a, b, c, d].map(|p| p.exact());
@@ -290,10 +300,10 @@ pub fn cmp_axis(a: PointRef, b: PointRef, axis: usize) -> Ordering {
 
 /// Whether two points coincide exactly.
 pub fn same_point(a: PointRef, b: PointRef) -> bool {
-    if let (Some(ia), Some(ib)) = (a.intervals(), b.intervals()) {
-        if (0..3).any(|k| !ia[k].overlaps(ib[k])) {
-            return false;
-        }
+    if let (Some(ia), Some(ib)) = (a.intervals(), b.intervals())
+        && (0..3).any(|k| !ia[k].overlaps(ib[k]))
+    {
+        return false;
     }
     (0..3).all(|k| cmp_axis(a, b, k) == Ordering::Equal)
 }

@@ -44,7 +44,7 @@ impl Interval {
     }
 
     /// `self / other`, or `None` when `other` contains zero.
-    pub fn div(self, other: Interval) -> Option<Interval> {
+    pub fn checked_div(self, other: Interval) -> Option<Interval> {
         if !(other.lo > 0.0 || other.hi < 0.0) {
             return None;
         }
@@ -147,6 +147,6 @@ mod tests {
         assert_eq!((-(a * b)).sign(), Some(-1));
         let big = Interval::point(f64::MAX);
         assert_eq!((big * big - big * big).sign(), None);
-        assert!(Interval::point(1.0).div(a - a).is_none());
+        assert!(Interval::point(1.0).checked_div(a - a).is_none());
     }
 }

@@ -90,6 +90,7 @@ mod tests {
     use super::*;
 
     #[test]
+    #[allow(clippy::needless_range_loop)]
     fn det4_matches_cofactor_expansion() {
         let m = [
             [2.0, -1.0, 0.5, 3.0],
@@ -115,7 +116,11 @@ mod tests {
         let mut expect = 0.0;
         for c in 0..4 {
             let s = sub(c);
-            let d = det3::<Dyadic>(&s[0].map(Dyadic::lift), &s[1].map(Dyadic::lift), &s[2].map(Dyadic::lift));
+            let d = det3::<Dyadic>(
+                &s[0].map(Dyadic::lift),
+                &s[1].map(Dyadic::lift),
+                &s[2].map(Dyadic::lift),
+            );
             let d = d.ratio_to_f64(&Dyadic::lift(1.0)).unwrap();
             expect += if c % 2 == 0 { 1.0 } else { -1.0 } * m[0][c] * d;
         }

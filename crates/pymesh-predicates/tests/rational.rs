@@ -8,7 +8,6 @@ use num_traits::{Signed, Zero};
 use pymesh_predicates::implicit::{cmp_axis, orient2d, orient3d, same_point};
 use pymesh_predicates::{Construction, ImplicitPoint, Plane, PointRef};
 
-
 type Q = BigRational;
 
 struct Rng(u64);
@@ -121,7 +120,7 @@ fn rational(c: &Construction) -> Option<[Q; 3]> {
             Some([col(0), col(1), col(2)])
         }
         Construction::Centroid(v) => {
-            let [a, b, c] = [&v[0], &v[1], &v[2]].map(|c| rational(c));
+            let [a, b, c] = [&v[0], &v[1], &v[2]].map(rational);
             let (a, b, c) = (a?, b?, c?);
             let three = Q::from_integer(BigInt::from(3));
             Some([0, 1, 2].map(|i| (&a[i] + &b[i] + &c[i]) / &three))
@@ -242,7 +241,11 @@ fn predicates_agree_with_rational_arithmetic() {
                 let (x, y) = ((drop + 1) % 3, (drop + 2) % 3);
                 let e = (&b.exact[x] - &a.exact[x]) * (&c.exact[y] - &a.exact[y])
                     - (&b.exact[y] - &a.exact[y]) * (&c.exact[x] - &a.exact[x]);
-                assert_eq!(orient2d(a.pref(), b.pref(), c.pref(), drop), sign(&e), "orient2d");
+                assert_eq!(
+                    orient2d(a.pref(), b.pref(), c.pref(), drop),
+                    sign(&e),
+                    "orient2d"
+                );
                 let ord = a.exact[drop].cmp(&b.exact[drop]);
                 assert_eq!(cmp_axis(a.pref(), b.pref(), drop), ord, "cmp_axis");
             }
@@ -282,6 +285,5 @@ fn lpi_on_its_plane_and_line() {
         for drop in 0..3 {
             assert_eq!(orient2d(e(p), e(qq), x, drop), 0);
         }
-
     }
 }
