@@ -5,6 +5,7 @@ use std::process::ExitCode;
 
 use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum};
 
+use crate::cli_boolean as cb;
 use crate::cli_cleanup as cc;
 
 const ABOUT: &str = "PyMesh's geometry-processing toolkit in one binary: mesh files in and out, \
@@ -124,6 +125,21 @@ pub enum Command {
     /// Split tets into hexes (4 per tet).
     #[command(after_help = cc::TET_TO_HEX_AFTER)]
     TetToHex(cc::TetToHexArgs),
+    /// List the pairs of faces that intersect (exact; touching at shared elements is not).
+    #[command(after_help = cb::SELF_INTERSECTIONS_AFTER)]
+    SelfIntersections(cb::SelfIntersectionsArgs),
+    /// Split faces along their intersections so they meet only at vertices and edges.
+    #[command(after_help = cb::RESOLVE_AFTER)]
+    ResolveSelfIntersection(cb::ResolveArgs),
+    /// Union, intersection, difference or symmetric difference of two meshes, exactly.
+    #[command(after_help = cb::BOOLEAN_AFTER)]
+    Boolean(cb::BooleanArgs),
+    /// Evaluate a CSG tree of meshes (PyMesh's CSGTree JSON) in one arrangement.
+    #[command(after_help = cb::CSG_AFTER)]
+    Csg(cb::CsgArgs),
+    /// Union of a mesh with itself: resolve self-intersections and overlapping shells.
+    #[command(after_help = cb::SELF_UNION_AFTER)]
+    SelfUnion(cb::SelfUnionArgs),
     /// Print a shell completion script (generates completions/).
     #[command(hide = true)]
     Completions(CompletionsArgs),
@@ -490,6 +506,10 @@ pub struct InfoArgs {
     /// radius ratios, angles, AMIPS, symmetric Dirichlet) of the faces, or of the tets.
     #[arg(long)]
     pub quality: bool,
+    /// Add self_intersect, num_self_intersections, num_coplanar_intersecting_faces (exact;
+    /// 3D triangle meshes, else null).
+    #[arg(long)]
+    pub self_intersection: bool,
     /// Exit 1 unless every listed property holds (comma-separated check names, e.g. closed,manifold).
     #[arg(long, value_delimiter = ',', value_name = "PROPS")]
     pub require: Vec<Property>,

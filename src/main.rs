@@ -4,6 +4,7 @@
 //! no geometry lives here.
 
 mod cli;
+mod cli_boolean;
 mod cli_cleanup;
 mod commands;
 mod io_plan;

@@ -33,6 +33,9 @@ pub fn run(g: &Global, a: InfoArgs) -> Result<Status> {
                 };
                 let mut m = meshstat(&mesh, &opts, &bar);
                 bar.finish();
+                if a.self_intersection {
+                    m.extend(crate::commands::boolean::self_intersection_keys(&mesh));
+                }
                 if a.quality {
                     m.insert("quality".into(), quality(&mesh)?);
                 }
@@ -50,6 +53,13 @@ pub fn run(g: &Global, a: InfoArgs) -> Result<Status> {
                 m
             }
             other => {
+                anyhow::ensure!(
+                    !a.self_intersection,
+                    "{}: --self-intersection needs a mesh; a {} file holds a {}",
+                    loaded.path,
+                    loaded.format,
+                    kind_name(loaded.format.kind())
+                );
                 anyhow::ensure!(
                     !a.quality,
                     "{}: --quality needs a mesh; a {} file holds a {}",

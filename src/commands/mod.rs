@@ -1,6 +1,7 @@
 //! One module per subcommand; `run` dispatches.
 
 mod attribute;
+mod boolean;
 mod check;
 mod cleanup;
 mod convert;
@@ -36,6 +37,11 @@ pub fn run(cli: Cli) -> Result<Status> {
         Command::RemoveDuplicatedFaces(args) => cleanup::remove_duplicated_faces(g, args),
         Command::Separate(args) => cleanup::separate(g, args),
         Command::Merge(args) => cleanup::merge(g, args),
+        Command::SelfIntersections(args) => boolean::self_intersections(g, args),
+        Command::ResolveSelfIntersection(args) => boolean::resolve(g, args),
+        Command::Boolean(args) => boolean::boolean(g, args),
+        Command::Csg(args) => boolean::csg_tree(g, args),
+        Command::SelfUnion(args) => boolean::self_union(g, args),
         Command::Submesh(args) => cleanup::submesh(g, args),
         Command::TetBoundary(args) => cleanup::tet_boundary(g, args),
         Command::Transform(args) => cleanup::transform(g, args),

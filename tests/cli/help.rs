@@ -35,6 +35,11 @@ const COMMANDS: &[&[&str]] = &[
     &["quad-to-tri"],
     &["hex-to-tet"],
     &["tet-to-hex"],
+    &["self-intersections"],
+    &["resolve-self-intersection"],
+    &["boolean"],
+    &["csg"],
+    &["self-union"],
     &["completions"],
     &["man"],
 ];

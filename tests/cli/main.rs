@@ -1,6 +1,7 @@
 //! The one integration-test binary of the CLI (one module per concern).
 
 mod attribute;
+mod boolean;
 mod cleanup;
 mod common;
 mod corpus;

@@ -15,7 +15,7 @@ use crate::store::{PlaneKey, PointKey, Points};
 use crate::triangulate::{TriangulateError, Triangulation};
 use pymesh_core::topology::UnionFind;
 use pymesh_core::{Domain, Mesh};
-use pymesh_predicates::implicit::{PointRef, orient2d};
+use pymesh_predicates::implicit::{PointRef, incircle, orient2d};
 use rayon::prelude::*;
 use std::collections::HashMap;
 
@@ -281,13 +281,14 @@ fn triangulate_cluster(
         .collect();
     let pt = |l: u32| points.get(ids[l as usize]);
     let orient = |a: u32, b: u32, c: u32| orient2d(pt(a), pt(b), pt(c), k);
+    let inside = |a: u32, b: u32, c: u32, d: u32| incircle(pt(a), pt(b), pt(c), pt(d), k);
     let rep = prep.faces[cl.faces[0] as usize].map(|v| local[&v]);
     let (a, b, c) = if orient(rep[0], rep[1], rep[2]) > 0 {
         (rep[0], rep[1], rep[2])
     } else {
         (rep[0], rep[2], rep[1])
     };
-    let mut tri = Triangulation::new(ids.len(), orient, a, b, c)?;
+    let mut tri = Triangulation::new(ids.len(), orient, inside, a, b, c)?;
     for l in 0..ids.len() as u32 {
         if l != a && l != b && l != c {
             tri.insert(l)?;
@@ -296,6 +297,7 @@ fn triangulate_cluster(
     for s in &cl.segments {
         tri.insert_constraint(local[&s.a], local[&s.b])?;
     }
+    tri.make_delaunay();
     let mut out = Vec::new();
     let single = cl.faces.len() == 1;
     for t in tri.triangles() {

@@ -35,8 +35,9 @@ enum Location {
 }
 
 /// A triangulation of local points `0..n`.
-pub struct Triangulation<F: Fn(u32, u32, u32) -> i8> {
+pub struct Triangulation<F: Fn(u32, u32, u32) -> i8, G: Fn(u32, u32, u32, u32) -> i8> {
     orient: F,
+    incircle: G,
     tris: Vec<[u32; 3]>,
     free: Vec<u32>,
     /// Directed edge → the triangle that has it (counter-clockwise).
@@ -53,14 +54,24 @@ fn undirected(a: u32, b: u32) -> (u32, u32) {
     (a.min(b), a.max(b))
 }
 
-impl<F: Fn(u32, u32, u32) -> i8> Triangulation<F> {
+impl<F: Fn(u32, u32, u32) -> i8, G: Fn(u32, u32, u32, u32) -> i8> Triangulation<F, G> {
     /// Starts with triangle `(a, b, c)` over `n` points; `orient(a, b, c)` must be +1.
-    pub fn new(n: usize, orient: F, a: u32, b: u32, c: u32) -> Result<Self, TriangulateError> {
+    /// `incircle(a, b, c, d)` is +1 when `d` is strictly inside the circle through the
+    /// counter-clockwise `a, b, c` (used only by [`Self::make_delaunay`]).
+    pub fn new(
+        n: usize,
+        orient: F,
+        incircle: G,
+        a: u32,
+        b: u32,
+        c: u32,
+    ) -> Result<Self, TriangulateError> {
         if orient(a, b, c) <= 0 {
             return Err(TriangulateError::Degenerate);
         }
         let mut t = Triangulation {
             orient,
+            incircle,
             tris: Vec::new(),
             free: Vec::new(),
             edges: HashMap::new(),
@@ -367,6 +378,55 @@ impl<F: Fn(u32, u32, u32) -> i8> Triangulation<F> {
         Ok(end)
     }
 
+    /// Lawson's flips until every unconstrained edge is locally Delaunay: the
+    /// constrained Delaunay triangulation (of the projection), which avoids slivers the
+    /// constraints do not force — slivers are what rounding to doubles can fold over.
+    /// Cocircular quads are not flipped, so the loop ends.
+    pub fn make_delaunay(&mut self) {
+        let mut stack: Vec<(u32, u32)> = Vec::new();
+        for t in self.tris.iter().filter(|t| **t != DEAD) {
+            for i in 0..3 {
+                let (u, v) = (t[i], t[(i + 1) % 3]);
+                if u < v {
+                    stack.push((u, v));
+                }
+            }
+        }
+        let mut guard = 0usize;
+        let cap = 64 * stack.len() + 1024;
+        while let Some((u, v)) = stack.pop() {
+            guard += 1;
+            if guard > cap {
+                break;
+            }
+            if self.is_constrained(u, v) {
+                continue;
+            }
+            let (Some(&t1), Some(&t2)) = (self.edges.get(&(u, v)), self.edges.get(&(v, u))) else {
+                continue;
+            };
+            let third = |t: [u32; 3], a: u32, b: u32| {
+                *t.iter().find(|&&x| x != a && x != b).unwrap_or(&t[0])
+            };
+            let w = third(self.tris[t1 as usize], u, v);
+            let z = third(self.tris[t2 as usize], u, v);
+            if (self.incircle)(u, v, w, z) <= 0 {
+                continue;
+            }
+            // The new diagonal w–z must leave both triangles positive (a convex quad).
+            if self.o(w, u, z) <= 0 || self.o(w, z, v) <= 0 {
+                continue;
+            }
+            self.remove(t1);
+            self.remove(t2);
+            self.add([w, u, z]);
+            self.add([w, z, v]);
+            for (a, b) in [(u, z), (z, v), (v, w), (w, u)] {
+                stack.push((a.min(b), a.max(b)));
+            }
+        }
+    }
+
     /// Triangulates a simple counter-clockwise polygon by ear clipping (an ear: a
     /// strictly convex corner whose closed triangle holds no other vertex).
     fn ear_clip(&self, mut poly: Vec<u32>) -> Result<Vec<[u32; 3]>, TriangulateError> {
@@ -404,7 +464,7 @@ impl<F: Fn(u32, u32, u32) -> i8> Triangulation<F> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use pymesh_predicates::orient2d;
+    use pymesh_predicates::{incircle, orient2d};
 
     fn tri_area(p: &[[f64; 2]], t: [u32; 3]) -> f64 {
         let [a, b, c] = t.map(|i| p[i as usize]);
@@ -413,12 +473,30 @@ mod tests {
 
     fn build(p: &[[f64; 2]], cons: &[(u32, u32)]) -> (Vec<[u32; 3]>, Vec<(u32, u32)>) {
         let o = |a: u32, b: u32, c: u32| orient2d(p[a as usize], p[b as usize], p[c as usize]);
-        let mut t = Triangulation::new(p.len(), o, 0, 1, 2).unwrap();
+        let ic = |a: u32, b: u32, c: u32, d: u32| {
+            incircle(p[a as usize], p[b as usize], p[c as usize], p[d as usize]).unwrap_or(0)
+        };
+        let mut t = Triangulation::new(p.len(), o, ic, 0, 1, 2).unwrap();
         for i in 3..p.len() as u32 {
             t.insert(i).unwrap();
         }
         for &(a, b) in cons {
             t.insert_constraint(a, b).unwrap();
+        }
+        t.make_delaunay();
+        // Locally Delaunay everywhere but across constraints.
+        let tris: Vec<[u32; 3]> = t.triangles().collect();
+        for &tr in &tris {
+            for i in 0..3 {
+                let (u, v, w) = (tr[i], tr[(i + 1) % 3], tr[(i + 2) % 3]);
+                if let Some(&n) = t.edges.get(&(v, u)) {
+                    let z = *t.tris[n as usize]
+                        .iter()
+                        .find(|&&x| x != u && x != v)
+                        .unwrap();
+                    assert!(t.is_constrained(u, v) || ic(u, v, w, z) <= 0);
+                }
+            }
         }
         let tris: Vec<[u32; 3]> = t.triangles().collect();
         let mut edges: Vec<(u32, u32)> = t.constrained.iter().copied().collect();
@@ -462,7 +540,7 @@ mod tests {
         assert!(cons.len() >= 3);
         // Crossing constraints are refused, not silently dropped.
         let o = |a: u32, b: u32, c: u32| orient2d(p[a as usize], p[b as usize], p[c as usize]);
-        let mut t = Triangulation::new(p.len(), o, 0, 1, 2).unwrap();
+        let mut t = Triangulation::new(p.len(), o, |_, _, _, _| 0, 0, 1, 2).unwrap();
         for i in 3..p.len() as u32 {
             t.insert(i).unwrap();
         }

@@ -277,6 +277,50 @@ pub fn orient2d(a: PointRef, b: PointRef, c: PointRef, drop: usize) -> i8 {
     det3(&rows[0], &rows[1], &rows[2]).signum() * w_sign
 }
 
+/// Where `d` lies relative to the circle through `a, b, c`, all projected as in
+/// [`orient2d`] (dropping axis `drop`): for counter-clockwise `(a, b, c)`, +1 strictly
+/// inside, -1 strictly outside, 0 on it (the sign flips for clockwise `(a, b, c)`).
+pub fn incircle(a: PointRef, b: PointRef, c: PointRef, d: PointRef, drop: usize) -> i8 {
+    let (i, j) = ((drop + 1) % 3, (drop + 2) % 3);
+    if let (Some(a), Some(b), Some(c), Some(d)) =
+        (a.explicit(), b.explicit(), c.explicit(), d.explicit())
+    {
+        let p = |v: [f64; 3]| robust::Coord { x: v[i], y: v[j] };
+        let r = robust::incircle(p(a), p(b), p(c), p(d));
+        return if r > 0.0 {
+            1
+        } else if r < 0.0 {
+            -1
+        } else {
+            0
+        };
+    }
+    if let (Some(ia), Some(ib), Some(ic), Some(id)) =
+        (a.intervals(), b.intervals(), c.intervals(), d.intervals())
+    {
+        let row = |p: [Interval; 3]| {
+            let (x, y) = (p[i] - id[i], p[j] - id[j]);
+            [x, y, x * x + y * y]
+        };
+        if let Some(s) = det3(&row(ia), &row(ib), &row(ic)).sign() {
+            return s;
+        }
+    }
+    // Rows (X W, Y W, X² + Y², W²): the point's lifted row scaled by W² > 0.
+    let rows = [a, b, c, d].map(|p| {
+        let h = p.exact();
+        let (x, y, w) = (h[i].clone(), h[j].clone(), h[3].clone());
+        [
+            x.clone() * w.clone(),
+            y.clone() * w.clone(),
+            x.clone() * x + y.clone() * y,
+            w.clone() * w,
+        ]
+    });
+    // det [x, y, x² + y², 1] is the negated difference form for four points.
+    -det4(&rows).signum()
+}
+
 /// Compares coordinate `axis` of two points exactly.
 pub fn cmp_axis(a: PointRef, b: PointRef, axis: usize) -> Ordering {
     if let (Some(a), Some(b)) = (a.explicit(), b.explicit()) {

@@ -5,7 +5,7 @@
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{Signed, Zero};
-use pymesh_predicates::implicit::{cmp_axis, orient2d, orient3d, same_point};
+use pymesh_predicates::implicit::{cmp_axis, incircle, orient2d, orient3d, same_point};
 use pymesh_predicates::{Construction, ImplicitPoint, Plane, PointRef};
 
 type Q = BigRational;
@@ -128,6 +128,14 @@ fn rational(c: &Construction) -> Option<[Q; 3]> {
     }
 }
 
+fn xx(drop: usize) -> usize {
+    (drop + 1) % 3
+}
+
+fn yy(drop: usize) -> usize {
+    (drop + 2) % 3
+}
+
 fn sign(x: &Q) -> i8 {
     if x.is_positive() {
         1
@@ -245,6 +253,21 @@ fn predicates_agree_with_rational_arithmetic() {
                     orient2d(a.pref(), b.pref(), c.pref(), drop),
                     sign(&e),
                     "orient2d"
+                );
+                // incircle: the difference form, positive inside for counter-clockwise.
+                let row = |p: &Sample| {
+                    let (x, y) = (
+                        &p.exact[xx(drop)] - &d.exact[xx(drop)],
+                        &p.exact[yy(drop)] - &d.exact[yy(drop)],
+                    );
+                    let l = &x * &x + &y * &y;
+                    [x, y, l]
+                };
+                let e = det3(&row(a), &row(b), &row(c));
+                assert_eq!(
+                    incircle(a.pref(), b.pref(), c.pref(), d.pref(), drop),
+                    sign(&e),
+                    "incircle"
                 );
                 let ord = a.exact[drop].cmp(&b.exact[drop]);
                 assert_eq!(cmp_axis(a.pref(), b.pref(), drop), ord, "cmp_axis");

@@ -1,0 +1,152 @@
+//! Arguments of the arrangement commands: self-intersections, resolve, booleans, CSG.
+
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+
+use crate::cli::{InputFormat, OutputArgs};
+use crate::cli_cleanup::MeshIo;
+
+pub const SELF_INTERSECTIONS_AFTER: &str = "\
+Finds every pair of faces that intersect (PyMesh's detect_self_intersection), with exact
+predicates: faces that only touch at the vertices or the edge they share do not count;
+coplanar overlapping faces and duplicated faces do. Vertices with identical coordinates
+count as one; degenerate faces (a repeated vertex, collinear corners) are left out and
+listed. The JSON report (stdout) holds self_intersect, num_self_intersections,
+num_coplanar_intersecting_faces, the pairs (#pairs×2 face indices, sorted) and the
+degenerate faces; --output writes the pairs as an n×2 matrix (.dmat).
+
+Examples:
+  pymesh self-intersections scan.obj --pretty
+  pymesh self-intersections scan.obj --output pairs.dmat";
+
+/// Options of `self-intersections`.
+#[derive(Debug, Args)]
+pub struct SelfIntersectionsArgs {
+    /// Input mesh (`-` = stdin).
+    #[arg(value_name = "MESH")]
+    pub input: PathBuf,
+    /// Input format override.
+    #[command(flatten)]
+    pub format: InputFormat,
+    /// Also write the pairs as an n×2 matrix (.dmat), atomically.
+    #[arg(short, long, value_name = "PATH")]
+    pub output: Option<PathBuf>,
+    /// Pretty-print the report.
+    #[arg(long)]
+    pub pretty: bool,
+    /// Add timings (seconds) to the report.
+    #[arg(long)]
+    pub timings: bool,
+}
+
+pub const RESOLVE_AFTER: &str = "\
+Splits every face along its intersections with the others (PyMesh's
+resolve_self_intersection), so that faces meet only at shared vertices and edges; the
+output is in general non-manifold. Intersection points are computed exactly (implicit
+points) and rounded to the nearest doubles at the end. Output attribute face_sources
+gives each face's input face; the input's face attributes are copied through it.
+Degenerate input faces are dropped. Report: num_intersecting_pairs, num_new_vertices,
+num_degenerate_faces_removed.
+
+Examples:
+  pymesh resolve-self-intersection soup.obj -o resolved.ply
+  pymesh merge a.obj b.obj -o both.ply && pymesh resolve-self-intersection both.ply -o cut.ply";
+
+/// Options of `resolve-self-intersection`.
+#[derive(Debug, Args)]
+pub struct ResolveArgs {
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}
+
+/// A boolean operation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum OpArg {
+    Union,
+    Intersection,
+    Difference,
+    #[value(alias = "symmetric_difference", alias = "xor")]
+    SymmetricDifference,
+}
+
+pub const BOOLEAN_AFTER: &str = "\
+Computes A op B exactly, with winding-number semantics (a point is inside a mesh when its
+winding number is positive), like PyMesh's default engine (libigl): inputs may be
+self-intersecting, non-manifold, nested or touching. Output attributes: source (0 for a
+face of A, 1 for B) and source_face (index into A's faces followed by B's). Report:
+num_intersecting_pairs, num_new_vertices, num_degenerate_faces_removed.
+
+Examples:
+  pymesh boolean a.obj b.obj --op difference -o a-minus-b.ply
+  pymesh boolean ball.stl box.stl --op intersection -o lens.stl --report -";
+
+/// Options of `boolean`.
+#[derive(Debug, Args)]
+pub struct BooleanArgs {
+    /// First operand (`-` = stdin).
+    #[arg(value_name = "A")]
+    pub a: PathBuf,
+    /// Second operand.
+    #[arg(value_name = "B")]
+    pub b: PathBuf,
+    /// The operation.
+    #[arg(long, value_enum)]
+    pub op: OpArg,
+    /// Input format override (for both operands).
+    #[command(flatten)]
+    pub format: InputFormat,
+    /// Output.
+    #[command(flatten)]
+    pub out: OutputArgs,
+    /// Also put source and source_face (one entry per face) in the report.
+    #[arg(long)]
+    pub maps: bool,
+}
+
+pub const CSG_AFTER: &str = "\
+Evaluates a CSG tree (PyMesh's CSGTree) in one arrangement. TREE is JSON in PyMesh's
+grammar: a node is {\"mesh\": \"PATH\"} (any readable mesh file, relative to the tree
+file), {\"union\": [NODE, ...]}, {\"intersection\": [NODE, ...]}, {\"difference\": [NODE,
+NODE]} or {\"symmetric_difference\": [NODE, NODE]}. Output attributes: source (the
+index of the leaf mesh, in the order the leaves appear) and source_face (index into the
+leaves' faces, concatenated in that order).
+
+Examples:
+  pymesh csg tree.json -o out.ply
+  echo '{\"difference\": [{\"intersection\": [{\"mesh\": \"box.stl\"}, {\"mesh\": \"ball.stl\"}]},
+        {\"union\": [{\"mesh\": \"x.stl\"}, {\"mesh\": \"y.stl\"}, {\"mesh\": \"z.stl\"}]}]}' > tree.json";
+
+/// Options of `csg`.
+#[derive(Debug, Args)]
+pub struct CsgArgs {
+    /// The tree (JSON; `-` = stdin, with mesh paths relative to the working directory).
+    #[arg(value_name = "TREE")]
+    pub tree: PathBuf,
+    /// Input format override (for every leaf).
+    #[command(flatten)]
+    pub format: InputFormat,
+    /// Output.
+    #[command(flatten)]
+    pub out: OutputArgs,
+    /// Also put source and source_face in the report.
+    #[arg(long)]
+    pub maps: bool,
+}
+
+pub const SELF_UNION_AFTER: &str = "\
+The union of a mesh with itself: resolves self-intersections and nested or overlapping
+shells of one solid, keeping the boundary of the region with positive winding number.
+Output attribute source_face gives each face's input face.
+
+Examples:
+  pymesh self-union overlapping-parts.stl -o solid.stl";
+
+/// Options of `self-union`.
+#[derive(Debug, Args)]
+pub struct SelfUnionArgs {
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}
