@@ -47,7 +47,9 @@ output is in general non-manifold. Intersection points are computed exactly (imp
 points) and rounded to the nearest doubles at the end. Output attribute face_sources
 gives each face's input face; the input's face attributes are copied through it.
 Degenerate input faces are dropped. Report: num_intersecting_pairs, num_new_vertices,
-num_degenerate_faces_removed.
+num_degenerate_faces_removed, num_rounding_collapses (edges below an ulp collapsed where
+rounding made faces cross) and num_rounding_intersections_left (0 unless that repair
+gave up).
 
 Examples:
   pymesh resolve-self-intersection soup.obj -o resolved.ply
@@ -76,7 +78,9 @@ Computes A op B exactly, with winding-number semantics (a point is inside a mesh
 winding number is positive), like PyMesh's default engine (libigl): inputs may be
 self-intersecting, non-manifold, nested or touching. Output attributes: source (0 for a
 face of A, 1 for B) and source_face (index into A's faces followed by B's). Report:
-num_intersecting_pairs, num_new_vertices, num_degenerate_faces_removed.
+num_intersecting_pairs, num_new_vertices, num_degenerate_faces_removed,
+num_rounding_collapses and num_rounding_intersections_left (see
+resolve-self-intersection --help).
 
 Examples:
   pymesh boolean a.obj b.obj --op difference -o a-minus-b.ply

@@ -117,7 +117,14 @@ fn boolean_fields(i: &BooleanInfo) -> Map<String, Value> {
         "num_degenerate_faces_removed".into(),
         json!(i.num_degenerate_faces_removed),
     );
+    rounding_fields(&i.rounding, &mut m);
     m
+}
+
+/// What rounding to doubles repaired (sub-ulp slivers collapsed) and left.
+fn rounding_fields(r: &pymesh_boolean::resolve::RoundingInfo, m: &mut Map<String, Value>) {
+    m.insert("num_rounding_collapses".into(), json!(r.num_collapsed));
+    m.insert("num_rounding_intersections_left".into(), json!(r.num_left));
 }
 
 fn attribute_map(mesh: &Mesh, name: &str) -> Vec<u32> {
@@ -144,6 +151,7 @@ pub fn resolve(g: &Global, a: ResolveArgs) -> Result<Status> {
             "num_degenerate_faces_removed".into(),
             json!(i.num_degenerate_faces_removed),
         );
+        rounding_fields(&i.rounding, &mut info);
         Ok(Outcome {
             mesh: out,
             info,

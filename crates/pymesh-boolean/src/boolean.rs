@@ -64,6 +64,7 @@ pub struct BooleanInfo {
     pub num_intersecting_pairs: usize,
     pub num_new_vertices: usize,
     pub num_degenerate_faces_removed: usize,
+    pub rounding: crate::resolve::RoundingInfo,
 }
 
 /// `a op b`, PyMesh's `boolean(mesh_1, mesh_2, operation)`: output attributes `source`
@@ -121,7 +122,7 @@ pub fn csg(operands: &[&Mesh], tree: &CsgTree) -> Result<(Mesh, BooleanInfo), Bo
         kept.push(t);
         kept_src.push(src);
     }
-    let (mut mesh, new) = arr.to_mesh(&kept, |i| input_face(kept_src[i] as usize));
+    let (mut mesh, rounding) = arr.to_mesh(&kept, |i| input_face(kept_src[i] as usize));
     // PyMesh's names: `source_face` into the concatenated inputs, `source` the operand.
     if let Some(a) = mesh.attributes.remove("face_sources") {
         let src: Vec<f64> = a
@@ -136,7 +137,8 @@ pub fn csg(operands: &[&Mesh], tree: &CsgTree) -> Result<(Mesh, BooleanInfo), Bo
         mesh,
         BooleanInfo {
             num_intersecting_pairs: arr.num_pairs,
-            num_new_vertices: new,
+            num_new_vertices: rounding.num_new_vertices,
+            rounding,
             num_degenerate_faces_removed: prep.degenerate.len(),
         },
     ))

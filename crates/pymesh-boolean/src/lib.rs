@@ -15,6 +15,7 @@ pub mod detect;
 pub mod pair;
 pub mod prepare;
 pub mod resolve;
+pub mod round;
 pub mod store;
 pub mod triangulate;
 pub mod winding;

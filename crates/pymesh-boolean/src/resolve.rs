@@ -11,6 +11,7 @@
 use crate::BooleanError;
 use crate::pair::{Contact, Pt, drop_axis, project_orient};
 use crate::prepare::Prepared;
+use crate::round::round_faces;
 use crate::store::{PlaneKey, PointKey, Points};
 use crate::triangulate::{TriangulateError, Triangulation};
 use pymesh_core::topology::UnionFind;
@@ -326,6 +327,7 @@ pub struct ResolveInfo {
     pub num_intersecting_pairs: usize,
     pub num_new_vertices: usize,
     pub num_degenerate_faces_removed: usize,
+    pub rounding: RoundingInfo,
 }
 
 /// Resolves the self-intersections of a 3D triangle mesh (PyMesh's
@@ -336,49 +338,62 @@ pub struct ResolveInfo {
 pub fn resolve_self_intersection(mesh: &Mesh) -> Result<(Mesh, ResolveInfo), BooleanError> {
     let prep = Prepared::new(mesh)?;
     let arr = arrange(&prep)?;
-    let (out, new) = arr.to_mesh(&arr.faces, |f| prep.original[arr.sources[f] as usize]);
+    let (out, r) = arr.to_mesh(&arr.faces, |f| prep.original[arr.sources[f] as usize]);
     Ok((
         out,
         ResolveInfo {
             num_intersecting_pairs: arr.num_pairs,
-            num_new_vertices: new,
+            num_new_vertices: r.num_new_vertices,
             num_degenerate_faces_removed: prep.degenerate.len(),
+            rounding: r,
         },
     ))
 }
 
 impl Arrangement<'_> {
-    /// A mesh of `faces` (on point ids) with the referenced points rounded to doubles,
-    /// numbered by first use, and attribute `face_sources` from `source(face index)`.
-    /// Also returns how many output vertices are implicit points.
-    pub fn to_mesh(&self, faces: &[[u32; 3]], source: impl Fn(usize) -> u32) -> (Mesh, usize) {
-        let mut remap = vec![u32::MAX; self.points.len()];
-        let mut used: Vec<u32> = Vec::new();
-        let mut flat = Vec::with_capacity(faces.len() * 3);
-        for t in faces {
-            for &v in t {
-                if remap[v as usize] == u32::MAX {
-                    remap[v as usize] = used.len() as u32;
-                    used.push(v);
-                }
-                flat.push(remap[v as usize]);
-            }
-        }
-        let coords: Vec<[f64; 3]> = used
-            .par_iter()
-            .map(|&v| self.points.get(v).to_f64())
-            .collect();
-        let new = used
-            .iter()
-            .filter(|&&v| !self.points.is_explicit(v))
-            .count();
+    /// A mesh of `faces` (on point ids): the points rounded to doubles and the rounding
+    /// verified and repaired ([`crate::round`]), vertices numbered by first use, and
+    /// attribute `face_sources` from `source(index into faces)`. Also returns how many
+    /// output vertices are constructed points and the repair's counts.
+    pub fn to_mesh(
+        &self,
+        faces: &[[u32; 3]],
+        source: impl Fn(usize) -> u32,
+    ) -> (Mesh, RoundingInfo) {
+        let r = round_faces(&self.points, faces);
         let mut mesh = Mesh::empty(3);
-        mesh.vertices = coords.concat();
-        mesh.faces = flat;
+        mesh.vertices = r.coords.concat();
+        mesh.faces = r.faces.concat();
         mesh.vertex_per_face = 3;
-        let src: Vec<f64> = (0..faces.len()).map(|f| f64::from(source(f))).collect();
+        let src: Vec<f64> = r.kept.iter().map(|&f| f64::from(source(f))).collect();
         // One value per face: the shape always matches.
         let _ = mesh.set_attribute("face_sources", Domain::Face, 1, src);
-        (mesh, new)
+        let mut new: Vec<u32> = faces
+            .iter()
+            .flatten()
+            .copied()
+            .filter(|&v| !self.points.is_explicit(v))
+            .collect();
+        new.sort_unstable();
+        new.dedup();
+        (
+            mesh,
+            RoundingInfo {
+                num_new_vertices: new.len(),
+                num_collapsed: r.num_collapsed,
+                num_left: r.num_left,
+            },
+        )
     }
+}
+
+/// What rounding did.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct RoundingInfo {
+    /// Constructed (intersection) points among the exact output's vertices.
+    pub num_new_vertices: usize,
+    /// Edges collapsed where rounding made faces cross.
+    pub num_collapsed: usize,
+    /// Crossing pairs left (0 unless the repair gave up).
+    pub num_left: usize,
 }
