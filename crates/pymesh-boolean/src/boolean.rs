@@ -95,14 +95,17 @@ pub fn csg(operands: &[&Mesh], tree: &CsgTree) -> Result<(Mesh, BooleanInfo), Bo
     let prep = Prepared::new(&all)?;
     let arr = arrange(&prep)?;
     let input_face = |f: usize| prep.original[arr.sources[f] as usize];
-    let operand: Vec<u32> = (0..arr.faces.len())
-        .map(|f| operand_of_input[input_face(f) as usize])
+    let operand: Vec<u32> = prep
+        .original
+        .iter()
+        .map(|&i| operand_of_input[i as usize])
         .collect();
     let labels = label(&arr, &operand, operands.len())?;
     let inside = |w: &[i32]| tree.inside(&w.iter().map(|&x| x > 0).collect::<Vec<_>>());
     let mut kept: Vec<[u32; 3]> = Vec::new();
     let mut kept_src: Vec<u32> = Vec::new();
-    for (g, members) in labels.groups.iter().enumerate() {
+    for g in 0..labels.num_groups() {
+        let members = labels.group(g);
         let (fin, bin) = (inside(&labels.front[g]), inside(&labels.back[g]));
         if fin == bin {
             continue;

@@ -1,7 +1,8 @@
 //! A bounding-volume hierarchy over axis-aligned boxes: the broad phase.
 //!
-//! Median split on the longest axis of the centroids (ties broken by index, so the
-//! tree is a function of the input alone), leaves of up to [`LEAF`] boxes. Box tests
+//! Boxes ordered along a Morton curve of their centres (ties broken by index, so the
+//! tree is a function of the input alone), split at the median, leaves of up to
+//! [`LEAF`] boxes. Box tests
 //! are closed (touching boxes overlap) and exact on the input doubles, so no
 //! intersecting pair is ever missed.
 
@@ -85,6 +86,8 @@ impl Aabb {
     }
 }
 
+use rayon::prelude::*;
+
 /// Boxes per leaf.
 pub const LEAF: usize = 4;
 
@@ -107,17 +110,56 @@ pub struct Bvh {
 }
 
 impl Bvh {
-    /// Builds the tree over `boxes` (which it keeps).
+    /// Builds the tree over `boxes` (which it keeps): the boxes sorted along a Morton
+    /// curve of their centres (parallel sort, ties by index), then split at the median
+    /// of that order, node boxes bottom-up. Linear after the sort.
     pub fn new(boxes: Vec<Aabb>) -> Bvh {
-        let centroids: Vec<[f64; 3]> = boxes
-            .iter()
-            .map(|b| [0, 1, 2].map(|k| 0.5 * b.lo[k] + 0.5 * b.hi[k]))
-            .collect();
-        let mut order: Vec<u32> = (0..boxes.len() as u32).collect();
-        let mut nodes = Vec::with_capacity(2 * boxes.len() / LEAF + 1);
-        if !boxes.is_empty() {
-            build(&mut nodes, &mut order, 0, &boxes, &centroids);
+        let n = boxes.len();
+        let mut nodes = Vec::with_capacity(2 * n / LEAF + 2);
+        if n == 0 {
+            return Bvh {
+                nodes,
+                order: Vec::new(),
+                boxes,
+            };
         }
+        let centre = |b: &Aabb| [0, 1, 2].map(|k| 0.5 * b.lo[k] + 0.5 * b.hi[k]);
+        let (lo, hi) = boxes
+            .par_iter()
+            .map(|b| {
+                let c = centre(b);
+                (c, c)
+            })
+            .reduce(
+                || ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]),
+                |a, b| {
+                    (
+                        [0, 1, 2].map(|k| a.0[k].min(b.0[k])),
+                        [0, 1, 2].map(|k| a.1[k].max(b.1[k])),
+                    )
+                },
+            );
+        let scale = [0, 1, 2].map(|k| {
+            let d = hi[k] - lo[k];
+            if d > 0.0 && d.is_finite() {
+                2097151.0 / d
+            } else {
+                0.0
+            }
+        });
+        let mut keyed: Vec<(u64, u32)> = boxes
+            .par_iter()
+            .enumerate()
+            .map(|(i, b)| {
+                let c = centre(b);
+                let q =
+                    [0, 1, 2].map(|k| (((c[k] - lo[k]) * scale[k]).max(0.0) as u64).min(2097151));
+                (morton(q), i as u32)
+            })
+            .collect();
+        keyed.par_sort_unstable();
+        let order: Vec<u32> = keyed.into_iter().map(|(_, i)| i).collect();
+        build(&mut nodes, &order, 0, n, &boxes);
         Bvh {
             nodes,
             order,
@@ -131,84 +173,210 @@ impl Bvh {
 
     /// Calls `f(i)` for every box `i` that overlaps `query` (closed test).
     pub fn for_each_overlap(&self, query: &Aabb, mut f: impl FnMut(u32)) {
-        if self.nodes.is_empty() {
-            return;
-        }
-        let mut stack = vec![0u32];
-        while let Some(n) = stack.pop() {
-            let node = &self.nodes[n as usize];
-            if !node.bbox.overlaps(query) {
-                continue;
-            }
-            if node.count > 0 {
-                for &i in &self.order[node.index as usize..(node.index + node.count) as usize] {
-                    if self.boxes[i as usize].overlaps(query) {
-                        f(i);
-                    }
+        self.traverse(
+            |b| b.overlaps(query),
+            |i, b| {
+                if b.overlaps(query) {
+                    f(i)
                 }
-            } else {
-                stack.push(node.index);
-                stack.push(n + 1);
-            }
-        }
+            },
+        );
     }
 
     /// Calls `f(i)` for every box `i` the segment `p → q` may meet (conservative).
     pub fn for_each_on_segment(&self, p: [f64; 3], q: [f64; 3], mut f: impl FnMut(u32)) {
+        self.traverse(
+            |b| b.may_meet_segment(p, q),
+            |i, b| {
+                if b.may_meet_segment(p, q) {
+                    f(i)
+                }
+            },
+        );
+    }
+
+    /// Every pair `(i, j)`, `i < j`, of overlapping boxes (closed test): a simultaneous
+    /// descent of the tree against itself, in parallel near the root. The order is
+    /// the descent's (parallel branches are concatenated in a fixed order), the same
+    /// for any thread count.
+    pub fn overlapping_pairs(&self) -> Vec<(u32, u32)> {
+        if self.nodes.is_empty() {
+            return Vec::new();
+        }
+        self.pairs_within(0)
+    }
+
+    fn is_leaf(&self, n: u32) -> bool {
+        self.nodes[n as usize].count > 0
+    }
+
+    fn children(&self, n: u32) -> (u32, u32) {
+        (n + 1, self.nodes[n as usize].index)
+    }
+
+    fn leaf_boxes(&self, n: u32) -> &[u32] {
+        let node = &self.nodes[n as usize];
+        &self.order[node.index as usize..(node.index + node.count) as usize]
+    }
+
+    /// Pairs inside node `a`: sequentially into `out` for small subtrees, in parallel
+    /// (three branches, concatenated in order) for large ones.
+    fn pairs_within(&self, a: u32) -> Vec<(u32, u32)> {
+        if self.is_leaf(a) || self.nodes[a as usize].index - a <= 8192 {
+            let mut out = Vec::new();
+            self.within_into(a, &mut out, &mut Vec::new());
+            return out;
+        }
+        let (l, r) = self.children(a);
+        let ((mut x, y), z) = rayon::join(
+            || rayon::join(|| self.pairs_within(l), || self.pairs_within(r)),
+            || {
+                let mut out = Vec::new();
+                self.between_into(l, r, &mut out, &mut Vec::new());
+                out
+            },
+        );
+        x.reserve(y.len() + z.len());
+        x.extend(y);
+        x.extend(z);
+        x
+    }
+
+    fn within_into(&self, a: u32, out: &mut Vec<(u32, u32)>, stack: &mut Vec<(u32, u32)>) {
+        if self.is_leaf(a) {
+            let ids = self.leaf_boxes(a);
+            for (x, &i) in ids.iter().enumerate() {
+                for &j in &ids[x + 1..] {
+                    if self.boxes[i as usize].overlaps(&self.boxes[j as usize]) {
+                        out.push((i.min(j), i.max(j)));
+                    }
+                }
+            }
+            return;
+        }
+        let (l, r) = self.children(a);
+        self.within_into(l, out, stack);
+        self.within_into(r, out, stack);
+        self.between_into(l, r, out, stack);
+    }
+
+    /// Pairs between nodes `a` and `b`; `stack` is scratch space.
+    fn between_into(&self, a: u32, b: u32, out: &mut Vec<(u32, u32)>, stack: &mut Vec<(u32, u32)>) {
+        stack.clear();
+        stack.push((a, b));
+        while let Some((a, b)) = stack.pop() {
+            if !self.nodes[a as usize]
+                .bbox
+                .overlaps(&self.nodes[b as usize].bbox)
+            {
+                continue;
+            }
+            match (self.is_leaf(a), self.is_leaf(b)) {
+                (true, true) => {
+                    for &i in self.leaf_boxes(a) {
+                        let bi = &self.boxes[i as usize];
+                        for &j in self.leaf_boxes(b) {
+                            if bi.overlaps(&self.boxes[j as usize]) {
+                                out.push((i.min(j), i.max(j)));
+                            }
+                        }
+                    }
+                }
+                (false, true) => {
+                    let (l, r) = self.children(a);
+                    stack.push((l, b));
+                    stack.push((r, b));
+                }
+                (true, false) => {
+                    let (l, r) = self.children(b);
+                    stack.push((a, l));
+                    stack.push((a, r));
+                }
+                (false, false) => {
+                    // Descend the larger node.
+                    let (sa, sb) = (
+                        self.nodes[a as usize].index - a,
+                        self.nodes[b as usize].index - b,
+                    );
+                    if sa >= sb {
+                        let (l, r) = self.children(a);
+                        stack.push((l, b));
+                        stack.push((r, b));
+                    } else {
+                        let (l, r) = self.children(b);
+                        stack.push((a, l));
+                        stack.push((a, r));
+                    }
+                }
+            }
+        }
+    }
+
+    /// Depth-first over the nodes `enter` accepts; `leaf(i, box)` for their boxes.
+    #[inline]
+    fn traverse(&self, enter: impl Fn(&Aabb) -> bool, mut leaf: impl FnMut(u32, &Aabb)) {
         if self.nodes.is_empty() {
             return;
         }
-        let mut stack = vec![0u32];
-        while let Some(n) = stack.pop() {
+        // Median splits keep the depth at most log2(n) + 1: a fixed stack suffices.
+        let mut stack = [0u32; 64];
+        let mut top = 1;
+        while top > 0 {
+            top -= 1;
+            let n = stack[top];
             let node = &self.nodes[n as usize];
-            if !node.bbox.may_meet_segment(p, q) {
+            if !enter(&node.bbox) {
                 continue;
             }
             if node.count > 0 {
                 for &i in &self.order[node.index as usize..(node.index + node.count) as usize] {
-                    if self.boxes[i as usize].may_meet_segment(p, q) {
-                        f(i);
-                    }
+                    leaf(i, &self.boxes[i as usize]);
                 }
             } else {
-                stack.push(node.index);
-                stack.push(n + 1);
+                stack[top] = node.index;
+                stack[top + 1] = n + 1;
+                top += 2;
             }
         }
     }
 }
 
-fn build(nodes: &mut Vec<Node>, order: &mut [u32], start: usize, boxes: &[Aabb], c: &[[f64; 3]]) {
-    let bbox = order
-        .iter()
-        .fold(Aabb::EMPTY, |b, &i| b.union(&boxes[i as usize]));
+/// Interleaves the bits of three 21-bit coordinates.
+fn morton(q: [u64; 3]) -> u64 {
+    fn spread(mut x: u64) -> u64 {
+        x &= 0x1f_ffff;
+        x = (x | x << 32) & 0x1f00000000ffff;
+        x = (x | x << 16) & 0x1f0000ff0000ff;
+        x = (x | x << 8) & 0x100f00f00f00f00f;
+        x = (x | x << 4) & 0x10c30c30c30c30c3;
+        x = (x | x << 2) & 0x1249249249249249;
+        x
+    }
+    spread(q[0]) | spread(q[1]) << 1 | spread(q[2]) << 2
+}
+
+/// Builds the subtree over `order[start..end]`; returns its box.
+fn build(nodes: &mut Vec<Node>, order: &[u32], start: usize, end: usize, boxes: &[Aabb]) -> Aabb {
     let me = nodes.len();
     nodes.push(Node {
-        bbox,
+        bbox: Aabb::EMPTY,
         index: start as u32,
-        count: order.len() as u32,
+        count: (end - start) as u32,
     });
-    if order.len() <= LEAF {
-        return;
-    }
-    let cb = order.iter().fold(Aabb::EMPTY, |mut b, &i| {
-        b.grow(c[i as usize]);
-        b
-    });
-    let axis = (0..3)
-        .max_by(|&a, &b| (cb.hi[a] - cb.lo[a]).total_cmp(&(cb.hi[b] - cb.lo[b])))
-        .unwrap_or(0);
-    let mid = order.len() / 2;
-    order.select_nth_unstable_by(mid, |&a, &b| {
-        c[a as usize][axis]
-            .total_cmp(&c[b as usize][axis])
-            .then(a.cmp(&b))
-    });
-    let (left, right) = order.split_at_mut(mid);
-    nodes[me].count = 0;
-    build(nodes, left, start, boxes, c);
-    nodes[me].index = nodes.len() as u32;
-    build(nodes, right, start + mid, boxes, c);
+    let bbox = if end - start <= LEAF {
+        order[start..end]
+            .iter()
+            .fold(Aabb::EMPTY, |b, &i| b.union(&boxes[i as usize]))
+    } else {
+        let mid = start + (end - start) / 2;
+        nodes[me].count = 0;
+        let l = build(nodes, order, start, mid, boxes);
+        nodes[me].index = nodes.len() as u32;
+        let r = build(nodes, order, mid, end, boxes);
+        l.union(&r)
+    };
+    nodes[me].bbox = bbox;
+    bbox
 }
 
 #[cfg(test)]
@@ -237,6 +405,17 @@ mod tests {
                 .collect();
             assert_eq!(got, want);
         }
+        let mut want = Vec::new();
+        for i in 0..200u32 {
+            for j in i + 1..200 {
+                if boxes[i as usize].overlaps(&boxes[j as usize]) {
+                    want.push((i, j));
+                }
+            }
+        }
+        let mut got = bvh.overlapping_pairs();
+        got.sort();
+        assert_eq!(got, want);
         let mut hits = Vec::new();
         bvh.for_each_on_segment([-1.0, 0.5, 0.5], [200.0, 0.5, 0.5], |i| hits.push(i));
         for i in 0..200u32 {

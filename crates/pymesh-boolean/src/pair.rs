@@ -139,23 +139,33 @@ fn proj(p: [f64; 3], drop: usize) -> [f64; 2] {
 pub fn classify(s: &Soup, fa: u32, fb: u32) -> Contact {
     let ta = s.faces[fa as usize];
     let tb = s.faces[fb as usize];
-    let shared: Vec<u32> = ta.iter().copied().filter(|v| tb.contains(v)).collect();
+    let mut shared_buf = [0u32; 3];
+    let mut ns = 0;
+    for v in ta {
+        if tb.contains(&v) {
+            shared_buf[ns] = v;
+            ns += 1;
+        }
+    }
+    let shared = &shared_buf[..ns];
     match shared.len() {
         3 => return same_triangle(),
-        2 => return shared_edge(s, fa, fb, &shared),
+        2 => return shared_edge(s, fa, fb, shared),
         _ => {}
     }
-    // Sides of each triangle's vertices against the other's plane.
+    // Sides of each triangle's vertices against the other's plane. When the vertices
+    // not shared are strictly on one side, the triangle meets the other's plane only at
+    // the shared vertices: no intersection beyond them.
     let sb = tb.map(|v| if ta.contains(&v) { 0 } else { s.side(fa, v) });
-    if one_side(sb) {
+    if one_side(sb, tb, &ta) {
         return Contact::None;
     }
     let sa = ta.map(|v| if tb.contains(&v) { 0 } else { s.side(fb, v) });
-    if one_side(sa) {
+    if one_side(sa, ta, &tb) {
         return Contact::None;
     }
     if sb == [0, 0, 0] {
-        return coplanar(s, fa, fb, &shared);
+        return coplanar(s, fa, fb, shared);
     }
     // Each triangle's cut by the other's plane: one point or a segment on the line.
     let cut_a = cut(ta, sa, fb);
@@ -220,9 +230,20 @@ fn shared_edge(s: &Soup, fa: u32, fb: u32, shared: &[u32]) -> Contact {
     }
 }
 
+/// Whether the vertices of `t` not in `other` all have the same strict side.
 #[inline]
-fn one_side(s: [i8; 3]) -> bool {
-    (s[0] > 0 && s[1] > 0 && s[2] > 0) || (s[0] < 0 && s[1] < 0 && s[2] < 0)
+fn one_side(s: [i8; 3], t: [u32; 3], other: &[u32; 3]) -> bool {
+    let mut sign = 0i8;
+    for i in 0..3 {
+        if other.contains(&t[i]) {
+            continue;
+        }
+        if s[i] == 0 || (sign != 0 && s[i] != sign) {
+            return false;
+        }
+        sign = s[i];
+    }
+    sign != 0
 }
 
 /// Where triangle `t` (vertex sides `sides` against the plane of `other`) meets that

@@ -23,6 +23,7 @@ pub struct Prepared {
     pub original: Vec<u32>,
     /// The input indices of the degenerate faces.
     pub degenerate: Vec<u32>,
+    bvh: std::sync::OnceLock<Bvh>,
 }
 
 impl Prepared {
@@ -41,13 +42,21 @@ impl Prepared {
             .collect();
         let (unique, vertex_ids) = weld(&keys[..]);
         let points: Vec<[f64; 3]> = unique.iter().map(|k| k.map(f64::from_bits)).collect();
-        let mut faces = Vec::with_capacity(mesh.num_faces());
-        let mut original = Vec::with_capacity(mesh.num_faces());
+        let kinds: Vec<([u32; 3], bool)> = (0..mesh.num_faces())
+            .into_par_iter()
+            .map(|i| {
+                let f = mesh.face(i);
+                let t = [0, 1, 2].map(|k| vertex_ids[f[k] as usize]);
+                let [a, b, c] = t.map(|v| points[v as usize]);
+                let bad = t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || collinear3d(a, b, c);
+                (t, bad)
+            })
+            .collect();
+        let mut faces = Vec::with_capacity(kinds.len());
+        let mut original = Vec::with_capacity(kinds.len());
         let mut degenerate = Vec::new();
-        for (i, f) in mesh.face_iter().enumerate() {
-            let t = [0, 1, 2].map(|k| vertex_ids[f[k] as usize]);
-            let [a, b, c] = t.map(|v| points[v as usize]);
-            if t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || collinear3d(a, b, c) {
+        for (i, (t, bad)) in kinds.into_iter().enumerate() {
+            if bad {
                 degenerate.push(i as u32);
             } else {
                 faces.push(t);
@@ -60,6 +69,7 @@ impl Prepared {
             faces,
             original,
             degenerate,
+            bvh: std::sync::OnceLock::new(),
         })
     }
 
@@ -70,41 +80,37 @@ impl Prepared {
         }
     }
 
+    /// The BVH over the faces' boxes (built once).
+    pub fn bvh(&self) -> &Bvh {
+        self.bvh.get_or_init(|| {
+            let boxes: Vec<Aabb> = self
+                .faces
+                .par_iter()
+                .map(|f| Aabb::of(&f.map(|v| self.points[v as usize])))
+                .collect();
+            Bvh::new(boxes)
+        })
+    }
+
     /// Every pair of faces `(i, j)`, `i < j`, that meets other than at shared vertices
     /// or a shared edge, with how, in increasing `(i, j)` order. Parallel over faces;
     /// the order of the result does not depend on the thread count.
     pub fn contacts(&self) -> Vec<(u32, u32, Contact)> {
         let soup = self.soup();
-        let boxes: Vec<Aabb> = self
-            .faces
-            .par_iter()
-            .map(|f| Aabb::of(&f.map(|v| self.points[v as usize])))
-            .collect();
-        let bvh = Bvh::new(boxes);
-        let n = self.faces.len();
-        let chunks: Vec<Vec<(u32, u32, Contact)>> = (0..n.div_ceil(512))
-            .into_par_iter()
-            .map(|c| {
-                let mut out = Vec::new();
-                let mut near = Vec::new();
-                for i in c * 512..((c + 1) * 512).min(n) {
-                    near.clear();
-                    bvh.for_each_overlap(&bvh.boxes()[i], |j| {
-                        if j as usize > i {
-                            near.push(j);
-                        }
-                    });
-                    near.sort_unstable();
-                    for &j in &near {
-                        let c = classify(&soup, i as u32, j);
-                        if c != Contact::None {
-                            out.push((i as u32, j, c));
-                        }
-                    }
-                }
-                out
+        let pairs = self.bvh().overlapping_pairs();
+        let chunks: Vec<Vec<(u32, u32, Contact)>> = pairs
+            .par_chunks(4096)
+            .map(|ch| {
+                ch.iter()
+                    .filter_map(|&(i, j)| {
+                        let c = classify(&soup, i, j);
+                        (c != Contact::None).then_some((i, j, c))
+                    })
+                    .collect()
             })
             .collect();
-        chunks.concat()
+        let mut all = chunks.concat();
+        all.sort_unstable_by_key(|&(i, j, _)| (i, j));
+        all
     }
 }

@@ -30,6 +30,9 @@ pub struct Arrangement<'a> {
     pub sources: Vec<u32>,
     /// Number of intersecting face pairs found.
     pub num_pairs: usize,
+    /// The output triangles that come from clusters of coplanar faces (the only ones
+    /// that can have identical copies), in increasing order.
+    pub coplanar_pieces: Vec<u32>,
 }
 
 /// Triangles on point ids with their source faces.
@@ -175,6 +178,7 @@ pub fn arrange(prep: &Prepared) -> Result<Arrangement<'_>, BooleanError> {
         .collect();
     let mut faces = Vec::with_capacity(nf);
     let mut sources = Vec::with_capacity(nf);
+    let mut coplanar_pieces = Vec::new();
     let mut piece_of = vec![usize::MAX; nf];
     for (c, cl) in clusters.iter().enumerate() {
         for &f in &cl.faces {
@@ -194,7 +198,11 @@ pub fn arrange(prep: &Prepared) -> Result<Arrangement<'_>, BooleanError> {
         } else if clusters[piece_of[f]].faces[0] == f as u32 {
             let mut mine: Vec<([u32; 3], u32)> = pieces[piece_of[f]].clone();
             mine.sort_by_key(|&(_, s)| s);
+            let joint = clusters[piece_of[f]].faces.len() > 1;
             for (t, s) in mine {
+                if joint {
+                    coplanar_pieces.push(faces.len() as u32);
+                }
                 faces.push(t);
                 sources.push(s);
             }
@@ -206,6 +214,7 @@ pub fn arrange(prep: &Prepared) -> Result<Arrangement<'_>, BooleanError> {
         faces,
         sources,
         num_pairs: contacts.len(),
+        coplanar_pieces,
     })
 }
 

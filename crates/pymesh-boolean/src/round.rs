@@ -51,11 +51,14 @@ pub fn round_faces(points: &Points, faces: &[[u32; 3]]) -> Rounded {
     let mut kept: Vec<usize> = (0..f.len()).collect();
     let mut num_collapsed = 0;
     // Distinct exact points closer than an ulp round to the same doubles: they become one
-    // vertex (an input vertex when the group has one).
+    // vertex (an input vertex when the group has one; input vertices are distinct).
     let mut by_coords: HashMap<[u64; 3], u32> = HashMap::new();
     let mut parent: Vec<u32> = (0..coords.len() as u32).collect();
     let mut merged = false;
     for v in 0..coords.len() as u32 {
+        if explicit[v as usize] {
+            continue;
+        }
         let k = pymesh_core::weld::key64(coords[v as usize]);
         match by_coords.get(&k) {
             None => {
@@ -64,12 +67,20 @@ pub fn round_faces(points: &Points, faces: &[[u32; 3]]) -> Rounded {
             Some(&w) => {
                 merged = true;
                 num_collapsed += 1;
-                if explicit[v as usize] && !explicit[w as usize] {
-                    parent[w as usize] = v;
-                    by_coords.insert(k, v);
-                } else {
-                    parent[v as usize] = w;
-                }
+                parent[v as usize] = w;
+            }
+        }
+    }
+    if !by_coords.is_empty() {
+        for v in 0..coords.len() as u32 {
+            if !explicit[v as usize] {
+                continue;
+            }
+            if let Some(&w) = by_coords.get(&pymesh_core::weld::key64(coords[v as usize])) {
+                // The implicit group joins the input vertex.
+                merged = true;
+                num_collapsed += 1;
+                parent[w as usize] = v;
             }
         }
     }
@@ -220,63 +231,57 @@ fn cleanup(f: &[[u32; 3]], kept: &[usize], parent: &[u32]) -> (Vec<[u32; 3]>, Ve
 /// Pairs of rounded faces that cross, among those with a constructed corner and their
 /// neighbours (faces with the same three vertices are not counted).
 fn crossings(coords: &[[f64; 3]], f: &[[u32; 3]], explicit: &[bool]) -> Vec<(u32, u32)> {
-    let live: Vec<u32> = (0..f.len() as u32)
+    // Faces with a rounded corner; the others are pieces of input faces, exact.
+    let suspects: Vec<u32> = (0..f.len() as u32)
+        .filter(|&i| f[i as usize].iter().any(|&v| !explicit[v as usize]))
         .filter(|&i| {
             let [a, b, c] = f[i as usize].map(|v| coords[v as usize]);
             !collinear3d(a, b, c)
         })
         .collect();
-    let suspects: Vec<u32> = live
-        .iter()
-        .copied()
-        .filter(|&i| f[i as usize].iter().any(|&v| !explicit[v as usize]))
-        .collect();
     if suspects.is_empty() {
         return Vec::new();
     }
-    let soup_faces: Vec<[u32; 3]> = live.iter().map(|&i| f[i as usize]).collect();
+    let flat = |i: u32| {
+        let [a, b, c] = f[i as usize].map(|v| coords[v as usize]);
+        collinear3d(a, b, c)
+    };
     let soup = Soup {
         points: coords,
-        faces: &soup_faces,
+        faces: f,
     };
-    let boxes: Vec<Aabb> = soup_faces
-        .iter()
+    let boxes: Vec<Aabb> = f
+        .par_iter()
         .map(|t| Aabb::of(&t.map(|v| coords[v as usize])))
         .collect();
     let bvh = Bvh::new(boxes);
-    let index_of: HashMap<u32, u32> = live
-        .iter()
-        .enumerate()
-        .map(|(k, &i)| (i, k as u32))
-        .collect();
     let is_suspect: std::collections::HashSet<u32> = suspects.iter().copied().collect();
     let mut out: Vec<(u32, u32)> = suspects
         .par_iter()
         .flat_map_iter(|&i| {
-            let k = index_of[&i];
             let mut near = Vec::new();
-            bvh.for_each_overlap(&bvh.boxes()[k as usize], |j| {
-                if j != k {
+            bvh.for_each_overlap(&bvh.boxes()[i as usize], |j| {
+                if j != i {
                     near.push(j);
                 }
             });
             near.sort_unstable();
             let mut hits = Vec::new();
             for j in near {
-                let gj = live[j as usize];
-                // Each suspect pair once.
-                if is_suspect.contains(&gj) && gj < i {
+                // Each suspect pair once; flat faces bound nothing.
+                if (is_suspect.contains(&j) && j < i) || (!explicit_face(f, explicit, j) && flat(j))
+                {
                     continue;
                 }
                 let mut s1 = f[i as usize];
-                let mut s2 = f[gj as usize];
+                let mut s2 = f[j as usize];
                 s1.sort_unstable();
                 s2.sort_unstable();
                 if s1 == s2 {
                     continue;
                 }
-                if classify(&soup, k, j) != Contact::None {
-                    hits.push((i.min(gj), i.max(gj)));
+                if classify(&soup, i, j) != Contact::None {
+                    hits.push((i.min(j), i.max(j)));
                 }
             }
             hits
@@ -285,4 +290,9 @@ fn crossings(coords: &[[f64; 3]], f: &[[u32; 3]], explicit: &[bool]) -> Vec<(u32
     out.sort_unstable();
     out.dedup();
     out
+}
+
+#[inline]
+fn explicit_face(f: &[[u32; 3]], explicit: &[bool], i: u32) -> bool {
+    f[i as usize].iter().all(|&v| explicit[v as usize])
 }

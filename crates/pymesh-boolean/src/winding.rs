@@ -5,23 +5,23 @@
 //! which the cells on either side do not change. For each patch one exact ray decides
 //! everything: a segment from a point far outside the mesh (winding number 0 for every
 //! operand) to the centroid of one of its triangles, counting signed crossings of the
-//! other triangles with exact predicates (a segment that grazes an edge, a vertex or
-//! a plane is replaced by one in another direction). The winding numbers then
-//! propagate over the patch. This gives Zhou et al. 2016's labelling with rays in
-//! place of their cell propagation.
+//! input triangles (the arrangement subdivides them, so they bound the same cells) with
+//! exact predicates; a segment that grazes an edge, a vertex or a plane is replaced by
+//! one in another direction. The winding numbers then propagate over the patch. This
+//! is Zhou et al. 2016's labelling, with rays in place of their cell propagation.
 
 use crate::BooleanError;
-use crate::bvh::{Aabb, Bvh};
 use crate::resolve::Arrangement;
 use pymesh_predicates::implicit::orient3d;
 use pymesh_predicates::{Construction, ImplicitPoint, PointRef};
 use rayon::prelude::*;
-use std::collections::HashMap;
 
 /// Winding numbers on both sides of every group.
 pub struct Labels {
-    /// Faces of the arrangement per group (first = the group's representative).
-    pub groups: Vec<Vec<u32>>,
+    /// Faces of the arrangement per group (first = the group's representative), in
+    /// order of their representatives: group `g` is `members[start[g]..start[g + 1]]`.
+    pub start: Vec<u32>,
+    pub members: Vec<u32>,
     /// Per group: winding numbers (one per operand) on the side the representative's
     /// normal points to, then on the other side.
     pub front: Vec<Vec<i32>>,
@@ -37,20 +37,63 @@ fn direction(k: usize) -> [f64; 3] {
     [r * a.cos(), r * a.sin(), z]
 }
 
-fn enclosure(p: PointRef) -> ([f64; 3], [f64; 3]) {
-    match p {
-        PointRef::Explicit(x) => (x, x),
-        PointRef::Implicit(q) => match q.approx() {
-            Some(a) => (a.map(|i| i.lo), a.map(|i| i.hi)),
-            None => {
-                let r = q.to_f64();
-                (r.map(f64::next_down), r.map(f64::next_up))
-            }
-        },
+/// Union–find with the parity of each element relative to its root.
+struct ParityForest {
+    parent: Vec<u32>,
+    parity: Vec<bool>,
+}
+
+impl ParityForest {
+    fn new(n: usize) -> Self {
+        ParityForest {
+            parent: (0..n as u32).collect(),
+            parity: vec![false; n],
+        }
+    }
+
+    fn find(&mut self, x: u32) -> (u32, bool) {
+        let mut path = Vec::new();
+        let mut r = x;
+        while self.parent[r as usize] != r {
+            path.push(r);
+            r = self.parent[r as usize];
+        }
+        // Compress: parities accumulate from the root down.
+        let mut acc = false;
+        for &p in path.iter().rev() {
+            acc ^= self.parity[p as usize];
+            self.parity[p as usize] = acc;
+            self.parent[p as usize] = r;
+        }
+        (
+            r,
+            if x == r {
+                false
+            } else {
+                self.parity[x as usize]
+            },
+        )
+    }
+
+    /// Joins `a` and `b` with `b`'s orientation = `a`'s XOR `flipped`.
+    fn union(&mut self, a: u32, b: u32, flipped: bool) {
+        let (ra, pa) = self.find(a);
+        let (rb, pb) = self.find(b);
+        if ra == rb {
+            return;
+        }
+        // Smaller root wins, so roots are the minimal members.
+        let (root, child, p) = if ra < rb {
+            (ra, rb, pa ^ pb ^ flipped)
+        } else {
+            (rb, ra, pa ^ pb ^ flipped)
+        };
+        self.parent[child as usize] = root;
+        self.parity[child as usize] = p;
     }
 }
 
-/// Labels the cells of `arr` for operands given per arrangement face.
+/// Labels the cells of `arr`; `operand[f]` is the operand of prepared face `f`.
 pub fn label(
     arr: &Arrangement,
     operand: &[u32],
@@ -58,117 +101,127 @@ pub fn label(
 ) -> Result<Labels, BooleanError> {
     let faces = &arr.faces;
     let pts = &arr.points;
-    // Groups of identical triangles.
-    let mut by_set: HashMap<[u32; 3], u32> = HashMap::new();
-    let mut groups: Vec<Vec<u32>> = Vec::new();
-    let mut group_of = vec![0u32; faces.len()];
-    for (f, t) in faces.iter().enumerate() {
-        let mut k = *t;
-        k.sort_unstable();
-        let g = *by_set.entry(k).or_insert_with(|| {
-            groups.push(Vec::new());
-            (groups.len() - 1) as u32
-        });
-        groups[g as usize].push(f as u32);
-        group_of[f] = g;
+    let prep = arr.prepared;
+    // Groups of identical triangles: only pieces of coplanar clusters can have copies;
+    // they are grouped by sorting their vertex sets, every other face is alone.
+    let mut keyed: Vec<([u32; 3], u32)> = arr
+        .coplanar_pieces
+        .iter()
+        .map(|&f| {
+            let mut k = faces[f as usize];
+            k.sort_unstable();
+            (k, f)
+        })
+        .collect();
+    keyed.sort_unstable();
+    // The first face of each multi-face group and its other members.
+    let mut extra: Vec<(u32, Vec<u32>)> = Vec::new();
+    let mut absorbed = vec![false; faces.len()];
+    let mut i = 0;
+    while i < keyed.len() {
+        let mut j = i + 1;
+        while j < keyed.len() && keyed[j].0 == keyed[i].0 {
+            j += 1;
+        }
+        if j - i > 1 {
+            for &(_, f) in &keyed[i + 1..j] {
+                absorbed[f as usize] = true;
+            }
+            extra.push((
+                keyed[i].1,
+                keyed[i + 1..j].iter().map(|&(_, f)| f).collect(),
+            ));
+        }
+        i = j;
     }
-    let ng = groups.len();
-    // Same orientation as the representative?
+    extra.sort_unstable();
+    let mut start = Vec::with_capacity(faces.len() + 1);
+    let mut members = Vec::with_capacity(faces.len());
+    let mut e = 0;
+    for f in 0..faces.len() as u32 {
+        if absorbed[f as usize] {
+            continue;
+        }
+        start.push(members.len() as u32);
+        members.push(f);
+        if e < extra.len() && extra[e].0 == f {
+            members.extend_from_slice(&extra[e].1);
+            e += 1;
+        }
+    }
+    start.push(members.len() as u32);
+    let ng = start.len() - 1;
+    let group = |g: usize| &members[start[g] as usize..start[g + 1] as usize];
+    let op_of = |f: u32| operand[arr.sources[f as usize] as usize];
     let same_way = |g: usize, f: u32| -> bool {
-        let r = faces[groups[g][0] as usize];
+        let r = faces[group(g)[0] as usize];
         let t = faces[f as usize];
         (0..3).any(|i| t[i] == r[0] && t[(i + 1) % 3] == r[1])
     };
     // Jump of the winding numbers from the front of the representative to its back.
     let jump = |g: usize| -> Vec<i32> {
         let mut j = vec![0i32; num_operands];
-        for &f in &groups[g] {
-            j[operand[f as usize] as usize] += if same_way(g, f) { 1 } else { -1 };
+        for &f in group(g) {
+            j[op_of(f) as usize] += if same_way(g, f) { 1 } else { -1 };
         }
         j
     };
-    // Edges → groups using them (with direction in the representative).
-    let mut edge_groups: HashMap<(u32, u32), Vec<(u32, bool)>> = HashMap::new();
-    for g in 0..ng {
-        let r = faces[groups[g][0] as usize];
-        for i in 0..3 {
-            let (a, b) = (r[i], r[(i + 1) % 3]);
-            edge_groups
-                .entry((a.min(b), a.max(b)))
-                .or_default()
-                .push((g as u32, a < b));
-        }
-    }
-    // Patches: components over edges with exactly two groups; `flip[g]` says whether g
-    // is oriented against its patch's first group.
-    let mut patch = vec![u32::MAX; ng];
-    let mut flip = vec![false; ng];
-    let mut patches: Vec<Vec<u32>> = Vec::new();
-    let mut neighbours: Vec<Vec<(u32, bool)>> = vec![Vec::new(); ng];
-    let mut keys: Vec<&(u32, u32)> = edge_groups.keys().collect();
-    keys.sort_unstable();
-    for k in keys {
-        let us = &edge_groups[k];
-        if us.len() == 2 && us[0].0 != us[1].0 {
-            let ((g, dg), (h, dh)) = (us[0], us[1]);
-            // Consistent when they use the edge in opposite directions.
-            let consistent = dg != dh;
-            neighbours[g as usize].push((h, !consistent));
-            neighbours[h as usize].push((g, !consistent));
-        }
-    }
-    for n in &mut neighbours {
-        n.sort_unstable();
-    }
-    for start in 0..ng {
-        if patch[start] != u32::MAX {
-            continue;
-        }
-        let id = patches.len() as u32;
-        let mut members = vec![start as u32];
-        patch[start] = id;
-        let mut i = 0;
-        while i < members.len() {
-            let g = members[i] as usize;
-            i += 1;
-            for &(h, flipped) in &neighbours[g] {
-                if patch[h as usize] == u32::MAX {
-                    patch[h as usize] = id;
-                    flip[h as usize] = flip[g] ^ flipped;
-                    members.push(h);
-                }
-            }
-        }
-        patches.push(members);
-    }
-    // The BVH over the triangles, on boxes that enclose their exact corners.
-    let boxes: Vec<Aabb> = faces
-        .par_iter()
-        .map(|t| {
-            let mut b = Aabb::EMPTY;
-            for &v in t {
-                let (lo, hi) = enclosure(pts.get(v));
-                b.grow(lo);
-                b.grow(hi);
-            }
-            b
+    // Edges of the representatives, sorted: an edge used by exactly two groups joins
+    // them into one patch (consistently oriented when they use it in opposite
+    // directions).
+    let mut edges: Vec<(u32, u32, u32, bool)> = (0..ng)
+        .into_par_iter()
+        .flat_map_iter(|g| {
+            let r = faces[group(g)[0] as usize];
+            (0..3).map(move |i| {
+                let (a, b) = (r[i], r[(i + 1) % 3]);
+                (a.min(b), a.max(b), g as u32, a < b)
+            })
         })
         .collect();
-    let mut scene = Aabb::EMPTY;
-    for b in &boxes {
-        scene = scene.union(b);
+    edges.par_sort_unstable();
+    let mut forest = ParityForest::new(ng);
+    let mut i = 0;
+    while i < edges.len() {
+        let mut j = i + 1;
+        while j < edges.len() && (edges[j].0, edges[j].1) == (edges[i].0, edges[i].1) {
+            j += 1;
+        }
+        if j - i == 2 && edges[i].2 != edges[i + 1].2 {
+            let (g, dg) = (edges[i].2, edges[i].3);
+            let (h, dh) = (edges[i + 1].2, edges[i + 1].3);
+            forest.union(g, h, dg == dh);
+        }
+        i = j;
     }
-    let bvh = Bvh::new(boxes);
-    let diag = (0..3)
-        .map(|k| (scene.hi[k] - scene.lo[k]).max(0.0))
-        .fold(0.0f64, f64::max)
-        .max(1.0);
-    // One ray per patch, in parallel.
-    let fronts: Vec<Result<Vec<i32>, BooleanError>> = patches
+    let mut root = vec![0u32; ng];
+    let mut flip = vec![false; ng];
+    for g in 0..ng as u32 {
+        let (r, p) = forest.find(g);
+        root[g as usize] = r;
+        flip[g as usize] = p;
+    }
+    // One ray per patch (its root, the patch's first group), in parallel.
+    let roots: Vec<u32> = (0..ng as u32).filter(|&g| root[g as usize] == g).collect();
+    let bvh = prep.bvh();
+    let scene = bvh
+        .boxes()
+        .iter()
+        .fold(crate::bvh::Aabb::EMPTY, |b, x| b.union(x));
+    // Far enough that q = c + reach·d (|d| = 1) is outside the scene's box: some
+    // |d_k| ≥ 1/√3, so |q_k| ≥ 8M/√3 − M > M for M ≥ every |coordinate|.
+    let reach = 8.0
+        * scene
+            .lo
+            .iter()
+            .chain(&scene.hi)
+            .map(|x| x.abs())
+            .fold(1.0f64, f64::max);
+    let fronts: Vec<Result<Vec<i32>, BooleanError>> = roots
         .par_iter()
-        .map(|members| {
-            let g = members[0] as usize;
-            let rep = groups[g][0];
+        .map(|&g| {
+            let g = g as usize;
+            let rep = group(g)[0];
             let t = faces[rep as usize];
             let c = ImplicitPoint::new(Construction::Centroid(Box::new(
                 t.map(|v| pts.get(v).construction()),
@@ -177,16 +230,12 @@ pub fn label(
             let cref = PointRef::Implicit(&c);
             let corners = t.map(|v| pts.get(v));
             let cf = cref.to_f64();
+            // The input faces that contain c: the sources of the group.
+            let mut own: Vec<u32> = group(g).iter().map(|&f| arr.sources[f as usize]).collect();
+            own.sort_unstable();
             'rays: for k in 0..64 {
                 let d = direction(k);
-                let len = 2.0 * diag
-                    + scene
-                        .lo
-                        .iter()
-                        .chain(&scene.hi)
-                        .map(|x| x.abs())
-                        .fold(0.0, f64::max);
-                let q = [0, 1, 2].map(|i| cf[i] + d[i] * len);
+                let q = [0, 1, 2].map(|i| cf[i] + d[i] * reach);
                 let qref = PointRef::Explicit(q);
                 let s = orient3d(corners[0], corners[1], corners[2], qref);
                 if s == 0 {
@@ -197,15 +246,16 @@ pub fn label(
                 bvh.for_each_on_segment(q, cf, |h| hits.push(h));
                 hits.sort_unstable();
                 for h in hits {
-                    if group_of[h as usize] as usize == g {
+                    if own.binary_search(&h).is_ok() {
                         continue;
                     }
-                    let [h0, h1, h2] = faces[h as usize].map(|v| pts.get(v));
+                    let [h0, h1, h2] =
+                        prep.faces[h as usize].map(|v| PointRef::Explicit(prep.points[v as usize]));
                     let oq = orient3d(h0, h1, h2, qref);
-                    let oc = orient3d(h0, h1, h2, cref);
                     if oq == 0 {
                         continue 'rays;
                     }
+                    let oc = orient3d(h0, h1, h2, cref);
                     if oc == 0 || oq == oc {
                         continue;
                     }
@@ -234,23 +284,42 @@ pub fn label(
             Err(BooleanError::Internal("no non-degenerate ray found".into()))
         })
         .collect();
-    let mut front = vec![Vec::new(); ng];
-    let mut back = vec![Vec::new(); ng];
-    for (members, f0) in patches.iter().zip(fronts) {
+    let mut patch_front: Vec<Option<(Vec<i32>, Vec<i32>)>> = vec![None; ng];
+    for (&g, f0) in roots.iter().zip(fronts) {
         let f0 = f0?;
-        let g0 = members[0] as usize;
-        let b0: Vec<i32> = f0.iter().zip(jump(g0)).map(|(a, b)| a + b).collect();
-        for &g in members {
-            let g = g as usize;
+        let b0: Vec<i32> = f0
+            .iter()
+            .zip(jump(g as usize))
+            .map(|(a, b)| a + b)
+            .collect();
+        patch_front[g as usize] = Some((f0, b0));
+    }
+    let (front, back): (Vec<Vec<i32>>, Vec<Vec<i32>>) = (0..ng)
+        .into_par_iter()
+        .map(|g| {
+            let (f0, b0) = patch_front[root[g] as usize]
+                .as_ref()
+                .expect("every patch has a ray");
             let fr = if flip[g] { b0.clone() } else { f0.clone() };
             let bk: Vec<i32> = fr.iter().zip(jump(g)).map(|(a, b)| a + b).collect();
-            front[g] = fr;
-            back[g] = bk;
-        }
-    }
+            (fr, bk)
+        })
+        .unzip();
     Ok(Labels {
-        groups,
+        start,
+        members,
         front,
         back,
     })
+}
+
+impl Labels {
+    /// The faces of group `g`.
+    pub fn group(&self, g: usize) -> &[u32] {
+        &self.members[self.start[g] as usize..self.start[g + 1] as usize]
+    }
+
+    pub fn num_groups(&self) -> usize {
+        self.front.len()
+    }
 }
