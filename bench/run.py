@@ -40,8 +40,10 @@ REPO = os.path.dirname(HERE)
 OUT = os.path.join(HERE, "out")
 INPUTS = os.path.join(OUT, "inputs")
 WORK = os.path.join(OUT, "work")
-PEER_MODULES = ("trimesh", "meshio", "pymeshlab", "libigl")
+PEER_MODULES = ("trimesh", "meshio", "pymeshlab", "libigl", "manifold3d")
 INPUT_VERSION = "1"  # bump when the generated inputs change, to invalidate the cache
+FULL = False         # --full: also the peers a workload runs only then (Workload.full_only)
+PYMESH_TIMEOUT = 600.0  # --timeout: a pymesh run still going after this many seconds is killed
 
 
 # ----------------------------------------------------------------------------------------------
@@ -67,6 +69,9 @@ class Workload:
     verify: Optional[Callable[[dict], Optional[str]]] = None  # p -> problem with pymesh's output
     report_time: Optional[str] = None           # time pymesh by this key of its report's
                                                 # "timings" (file p["report"]), not the wall time
+    full_only: Dict[str, str] = field(default_factory=dict)  # peer -> why it runs only with --full
+    mem_target: Optional[float] = None          # pymesh peak RSS <= this x p["input_bytes"]
+    rate_target: Optional[tuple] = None         # (elements/s, label) that pymesh should reach
 
 
 WORKLOADS: List[Workload] = []
@@ -331,20 +336,34 @@ d = os.path.join(os.environ.get("TMPDIR") or "/tmp", "pymesh-bench-spawn-%d" % o
 os.makedirs(d, exist_ok=True)
 out, err = os.path.join(d, "stdout"), os.path.join(d, "stderr")
 flags = os.O_WRONLY | os.O_CREAT | os.O_TRUNC
+import signal, threading
 for line in sys.stdin:
-    argv = json.loads(line)
-    if argv is None:
+    job = json.loads(line)
+    if job is None:
         break
+    argv, timeout = job["argv"], job.get("timeout")
     acts = [(os.POSIX_SPAWN_OPEN, 0, os.devnull, os.O_RDONLY, 0),
             (os.POSIX_SPAWN_OPEN, 1, out, flags, 0o600), (os.POSIX_SPAWN_OPEN, 2, err, flags, 0o600)]
     try:
         t0 = time.perf_counter()
         pid = os.posix_spawn(argv[0], argv, os.environ, file_actions=acts)
+        killed = []
+        timer = None
+        if timeout:
+            def kill(pid=pid):
+                killed.append(True)
+                os.kill(pid, signal.SIGKILL)
+            timer = threading.Timer(timeout, kill)
+            timer.start()
         _, status, ru = os.wait4(pid, 0)
         t = time.perf_counter() - t0
+        if timer:
+            timer.cancel()
         msg = ""
         code = os.waitstatus_to_exitcode(status)
-        if code != 0:
+        if killed:
+            msg = "killed after the %g s timeout (--timeout)" % timeout
+        elif code != 0:
             for f in (err, out):
                 lines = open(f, errors="replace").read().strip().splitlines()
                 if lines:
@@ -390,7 +409,7 @@ def pymesh_call(exe, argv, rss=None):
     appended to `rss`."""
     def run():
         sp = spawner()
-        sp.stdin.write(json.dumps([exe] + argv) + "\n")
+        sp.stdin.write(json.dumps({"argv": [exe] + argv, "timeout": PYMESH_TIMEOUT}) + "\n")
         line = sp.stdout.readline()
         if not line:
             raise Failed("the spawner process died")
@@ -1116,6 +1135,546 @@ _cleanup_workload(
     elem_rate="tri-iter")
 
 # ----------------------------------------------------------------------------------------------
+# Booleans and self-intersections (issue 6): pymesh's exact arrangement engine (a subprocess:
+# read, arrangement, write) against manifold3d, libigl's exact CGAL mesh_boolean (PyMesh's
+# default engine) and pymeshlab's booleans (libigl+CGAL inside MeshLab), in memory.
+# ----------------------------------------------------------------------------------------------
+
+BOOL_OFFSET = (0.3, 0.2, 0.1)        # centre of the second icosphere (issue 6)
+BOOL_ORDERS = (3, 4, 5, 6, 7, 8)     # 1,280 to 1,310,720 faces per operand
+BOOL_PEER_MAX_ORDER = 6              # libigl/pymeshlab beyond this only with --full
+MEMORY_TARGET_BOOLEAN = 10.0         # issue 6: memory <= 10x the input size
+DETECT_TARGET = 1.5e6                # issue 6: self-intersection detection >= 1.5 M triangles/s
+
+
+def _write_tri_ply(path, V, F):
+    """A triangle surface as binary PLY with double coordinates (meshio), atomically."""
+    import meshio
+    tmp = path + ".tmp.ply"
+    with quiet():
+        meshio.write(tmp, meshio.Mesh(V, [("triangle", F.astype("int32"))]), binary=True)
+    os.replace(tmp, path)
+
+
+PLY_TYPES = {"char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1", "short": "i2", "int16": "i2",
+             "ushort": "u2", "uint16": "u2", "int": "i4", "int32": "i4", "uint": "u4", "uint32": "u4",
+             "float": "f4", "float32": "f4", "double": "f8", "float64": "f8"}
+
+
+def read_ply_triangles(path):
+    """(V, F) of a binary little-endian PLY of triangles with any extra scalar vertex/face
+    properties (pymesh's boolean outputs carry face properties source and source_face after the
+    index list, which meshio 5.3.5 cannot read: "buffer size must be a multiple of element
+    size"). None if the file is not of that kind."""
+    import numpy as np
+    with open(path, "rb") as fh:
+        if fh.readline().strip() != b"ply":
+            return None
+        elems, fmt = [], None
+        while True:
+            line = fh.readline()
+            if not line:
+                return None
+            w = line.decode("ascii", "replace").split()
+            if not w or w[0] in ("comment", "obj_info"):
+                continue
+            if w[0] == "end_header":
+                break
+            if w[0] == "format":
+                fmt = w[1]
+            elif w[0] == "element":
+                elems.append((w[1], int(w[2]), []))
+            elif w[0] == "property":
+                elems[-1][2].append(w[1:])
+        if fmt != "binary_little_endian":
+            return None
+        data = fh.read()
+    off, V, F = 0, None, None
+    for name, n, props in elems:
+        fields = []
+        for pr in props:
+            if pr[0] == "list":   # only a list of exactly 3 indices per face is handled
+                fields += [("_n", "<" + PLY_TYPES[pr[1]]), (pr[3], "<" + PLY_TYPES[pr[2]], (3,))]
+            else:
+                fields.append((pr[1], "<" + PLY_TYPES[pr[0]]))
+        dt = np.dtype(fields)
+        a = np.frombuffer(data, dtype=dt, count=n, offset=off)
+        off += n * dt.itemsize
+        if name == "vertex":
+            V = np.column_stack([a["x"], a["y"], a["z"]]).astype(np.float64)
+        elif name == "face":
+            lst = [f[0] for f in fields if f[0] != "_n" and len(dt[f[0]].shape)]
+            if n and not (a["_n"] == 3).all():
+                return None
+            F = np.ascontiguousarray(a[lst[0]], dtype=np.int64).reshape(-1, 3)
+    if V is None:
+        return None
+    return np.ascontiguousarray(V), (F if F is not None else np.zeros((0, 3), np.int64))
+
+
+def load_tri(path):
+    """(V float64 (n,3), F int64 (m,3)) of a triangle file: binary PLY by read_ply_triangles,
+    anything else (or a PLY it does not handle) by meshio."""
+    import numpy as np
+    if path.endswith(".ply"):
+        got = read_ply_triangles(path)
+        if got is not None:
+            return got
+    with quiet():
+        m = _meshio().read(path)
+    return (np.ascontiguousarray(m.points, dtype=np.float64),
+            np.ascontiguousarray(m.cells_dict["triangle"], dtype=np.int64))
+
+
+def tri_volume(V, F):
+    """Signed enclosed volume, sum of det(v0, v1, v2) / 6 (divergence theorem)."""
+    import numpy as np
+    if len(F) == 0:
+        return 0.0
+    a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+    return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
+
+
+def edge_check(F):
+    """(closed, edge-manifold & oriented) from directed edges: every directed edge once and its
+    opposite once."""
+    import numpy as np
+    if len(F) == 0:
+        return True, True
+    d = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    key = d[:, 0] * (int(d.max()) + 1) + d[:, 1]
+    rkey = d[:, 1] * (int(d.max()) + 1) + d[:, 0]
+    uk, cnt = np.unique(key, return_counts=True)
+    oriented_manifold = bool((cnt == 1).all())
+    closed = bool(np.isin(rkey, uk).all())
+    return closed, oriented_manifold
+
+
+def _cached(path, want, make):
+    """make(path) unless path's .ok stamp says `want`."""
+    stamp = path + ".ok"
+    if os.path.exists(path) and os.path.exists(stamp) and open(stamp).read() == want:
+        return path
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    make(path)
+    with open(stamp, "w") as fh:
+        fh.write(want)
+    return path
+
+
+def icosphere_file(r, center=(0.0, 0.0, 0.0)):
+    """`pymesh generate icosphere --radius 1 --center C --refinement-order r` (binary PLY), cached;
+    without a binary, trimesh's icosphere (same counts, its own vertex placement) moved to C."""
+    tag = "c%g_%g_%g" % tuple(center)
+    path = os.path.join(INPUTS, "icosphere_r%d_%s.ply" % (r, tag))
+    gen = "pymesh" if PYMESH_EXE else "trimesh"
+
+    def make(path):
+        log("  generating %s (%s, %d triangles) ..." % (os.path.basename(path), gen, 20 * 4 ** r))
+        tmp = path + ".tmp.ply"
+        if PYMESH_EXE:
+            subprocess.run([PYMESH_EXE, "generate", "icosphere", "--radius", "1", "--center"]
+                           + ["%r" % c for c in center] + ["--refinement-order", str(r), "-o", tmp],
+                           check=True, stdout=subprocess.DEVNULL)
+            os.replace(tmp, path)
+        else:
+            import numpy as np
+            t = _trimesh().creation.icosphere(subdivisions=r, radius=1.0)
+            _write_tri_ply(path, np.asarray(t.vertices) + np.asarray(center),
+                           np.asarray(t.faces, dtype=np.int64))
+
+    return _cached(path, "v%s icosphere %d %s %s" % (INPUT_VERSION, r, tag, gen), make)
+
+
+def convex_fix(V, F):
+    """Orient every triangle of a convex solid outward (its normal away from the centroid)."""
+    import numpy as np
+    F = F.copy()
+    c = V.mean(axis=0)
+    a, b, d = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+    n = np.cross(b - a, d - a)
+    flip = np.einsum("ij,ij->i", n, (a + b + d) / 3 - c) < 0
+    F[flip] = F[flip][:, [0, 2, 1]]
+    return F
+
+
+def box_surface(lo, hi):
+    """The 12 outward triangles of the box [lo, hi]."""
+    import numpy as np
+    V = np.array([[(hi if (b >> a) & 1 else lo)[a] for a in range(3)] for b in range(8)], dtype=float)
+    quads = [(0, 2, 6, 4), (1, 5, 7, 3), (0, 4, 5, 1), (2, 3, 7, 6), (0, 1, 3, 2), (4, 6, 7, 5)]
+    F = np.array([t for q in quads for t in ((q[0], q[1], q[2]), (q[0], q[2], q[3]))], dtype=np.int64)
+    return V, convex_fix(V, F)
+
+
+def cylinder_surface(cx, cy, r, z0, z1, n):
+    """A closed cylinder along z: n side quads (2 triangles each) and two centre-fan caps."""
+    import numpy as np
+    t = 2 * np.pi * np.arange(n) / n
+    ring = np.stack([cx + r * np.cos(t), cy + r * np.sin(t)], -1)
+    V = np.concatenate([np.column_stack([ring, np.full(n, z0)]), np.column_stack([ring, np.full(n, z1)]),
+                        [[cx, cy, z0], [cx, cy, z1]]])
+    i = np.arange(n)
+    j = (i + 1) % n
+    F = np.concatenate([np.stack([i, j, n + j], -1), np.stack([i, n + j, n + i], -1),
+                        np.stack([np.full(n, 2 * n), j, i], -1),
+                        np.stack([np.full(n, 2 * n + 1), n + i, n + j], -1)]).astype(np.int64)
+    return V, convex_fix(V, F)
+
+
+def mesh_bytes_of(*meshes):
+    """In-memory size of triangle meshes: 8·3·V + 4·3·F bytes each."""
+    return sum(mesh_bytes(3, len(V), 3, len(F)) for V, F in meshes)
+
+
+# --- manifold3d / libigl / pymeshlab calls (timed in-process: arrays in, arrays out) -----------
+def _manifold(V, F):
+    import manifold3d
+    import numpy as np
+    return manifold3d.Manifold(manifold3d.Mesh64(vert_properties=V, tri_verts=F.astype(np.uint64)))
+
+
+def _manifold_arrays(m):
+    import numpy as np
+    mesh = m.to_mesh64()
+    return np.asarray(mesh.vert_properties)[:, :3], np.asarray(mesh.tri_verts)
+
+
+def _mf_difference(p):
+    return _manifold_arrays(_manifold(p["VA"], p["FA"]) - _manifold(p["VB"], p["FB"]))
+
+
+def _igl_boolean(p, op):
+    import igl.copyleft.cgal
+    return igl.copyleft.cgal.mesh_boolean(p["VA"], p["FA"], p["VB"], p["FB"], op)
+
+
+def _pml_boolean(p, filt):
+    pml = _pymeshlab()
+    ms = pml.MeshSet()
+    ms.add_mesh(pml.Mesh(p["VA"], p["FA"].astype("int32")))
+    ms.add_mesh(pml.Mesh(p["VB"], p["FB"].astype("int32")))
+    getattr(ms, filt)(first_mesh=0, second_mesh=1)
+    m = ms.current_mesh()
+    return m.vertex_matrix(), m.face_matrix()
+
+
+def _verify_solid(expect_volume=None, expect_label="", tol=1e-6):
+    """Checks pymesh's output (the last timed run's file): closed, oriented and edge-manifold by
+    directed edges, and its volume against `expect_volume(p)` (relative `tol`). Adds a summary to
+    the row's note through p["info"]."""
+    def verify(p):
+        out = p["out"]
+        if not os.path.exists(out):
+            return "no output"
+        V, F = load_tri(out)
+        closed, om = edge_check(F)
+        vol = tri_volume(V, F)
+        msg = "pymesh output %s tri, %s, volume %.12g" % (
+            human_count(len(F)), "closed+oriented+manifold" if closed and om else
+            "NOT %s" % ("closed" if not closed else "oriented/edge-manifold"), vol)
+        problem = None if closed and om else "pymesh's output is not a closed oriented manifold"
+        if expect_volume is not None:
+            ref = expect_volume(p)
+            if ref is not None:
+                rel = abs(vol - ref) / abs(ref) if ref else abs(vol)
+                msg += ", |Δvol|/vol vs %s = %.1e" % (expect_label, rel)
+                if rel > tol:
+                    problem = ((problem + "; ") if problem else "") + \
+                        "volume %.12g differs from %s %.12g by %.1e relative" % (vol, expect_label, ref, rel)
+        p.setdefault("info", []).append(msg)
+        return problem
+    return verify
+
+
+def _manifold_volume(fn):
+    """A reference volume from manifold3d's result (None if manifold3d is missing or fails)."""
+    def ref(p):
+        try:
+            V, F = fn(p)
+        except Exception:
+            return None
+        return tri_volume(V, F)
+    return ref
+
+
+# --- boolean/icosphere-difference-r{3..8} -------------------------------------------------------
+def add_icosphere_difference(r):
+    tris = 20 * 4 ** r
+
+    def prep():
+        pa, pb = icosphere_file(r), icosphere_file(r, BOOL_OFFSET)
+        VA, FA = load_tri(pa)
+        VB, FB = load_tri(pb)
+        return {"size": "2×" + size_text(tris), "A": pa, "B": pb, "VA": VA, "FA": FA, "VB": VB,
+                "FB": FB, "out": workdir("boolean_difference_r%d.ply" % r),
+                "input_bytes": mesh_bytes_of((VA, FA), (VB, FB)),
+                "bytes": os.path.getsize(pa) + os.path.getsize(pb)}
+
+    slow = {}
+    if r > BOOL_PEER_MAX_ORDER:
+        for peer in ("libigl", "pymeshlab"):
+            slow[peer] = "exact CGAL booleans, ~%s at order 6: run only with --full" % (
+                "6.5 s" if peer == "libigl" else "5 s")
+    register(Workload(
+        name="boolean/icosphere-difference-r%d" % r,
+        prepare=prep,
+        pymesh=lambda p: ["boolean", p["A"], p["B"], "--op", "difference", "-o", p["out"]],
+        peers={"manifold3d": _mf_difference,
+               "libigl": lambda p: _igl_boolean(p, "minus"),
+               "pymeshlab": lambda p: _pml_boolean(p, "generate_boolean_difference")},
+        full_only=slow,
+        quick=r < 8,
+        mem_target=MEMORY_TARGET_BOOLEAN,
+        note="A − B, unit icospheres at 0 and (0.3, 0.2, 0.1), order %d (pymesh: read 2 PLY, "
+             "arrangement, write PLY; manifold3d: Mesh64 → A − B → to_mesh64; libigl: "
+             "copyleft.cgal.mesh_boolean 'minus'; pymeshlab: generate_boolean_difference)" % r,
+        verify=_verify_solid(_manifold_volume(_mf_difference), "manifold3d"),
+    ))
+
+
+for _r in BOOL_ORDERS:
+    add_icosphere_difference(_r)
+
+
+# --- boolean/cube-union-243-cylinders -------------------------------------------------------------
+CYL_GRID = (9, 27)        # 243 parallel cylinders along z through the cube [-1, 1]^3
+CYL_RADIUS = 0.025        # the y spacing is 1.8/26 = 0.069: neighbours are 0.019 apart
+CYL_SEGMENTS = 24
+CYL_Z = (-1.5, 1.5)
+
+
+def cylinders_tree():
+    """bench/out/inputs/cyl243/: cube.ply, cyl_NNN.ply and tree.json {"union": [cube, cyl...]}."""
+    d = os.path.join(INPUTS, "cyl243")
+    nx, ny = CYL_GRID
+    want = "v%s cyl %d %d %r %d %r" % (INPUT_VERSION, nx, ny, CYL_RADIUS, CYL_SEGMENTS, CYL_Z)
+
+    def make(tree):
+        import numpy as np
+        log("  generating %s: a cube and %d cylinders of %d segments ..." % (d, nx * ny, CYL_SEGMENTS))
+        _write_tri_ply(os.path.join(d, "cube.ply"), *box_surface((-1, -1, -1), (1, 1, 1)))
+        leaves = [{"mesh": "cube.ply"}]
+        k = 0
+        for x in np.linspace(-0.9, 0.9, nx):
+            for y in np.linspace(-0.9, 0.9, ny):
+                name = "cyl_%03d.ply" % k
+                _write_tri_ply(os.path.join(d, name),
+                               *cylinder_surface(x, y, CYL_RADIUS, CYL_Z[0], CYL_Z[1], CYL_SEGMENTS))
+                leaves.append({"mesh": name})
+                k += 1
+        with open(tree + ".tmp", "w") as fh:
+            json.dump({"union": leaves}, fh)
+        os.replace(tree + ".tmp", tree)
+
+    return _cached(os.path.join(d, "tree.json"), want, make)
+
+
+def leaves_of(tree_path):
+    """The (V, F) of every leaf of a CSG tree file, in order of appearance."""
+    d = os.path.dirname(tree_path)
+    out = []
+
+    def walk(node):
+        if "mesh" in node:
+            out.append(load_tri(os.path.join(d, node["mesh"])))
+        else:
+            for v in node.values():
+                for child in v:
+                    walk(child)
+    with open(tree_path) as fh:
+        walk(json.load(fh))
+    return out
+
+
+def concat(meshes):
+    import numpy as np
+    Vs, Fs, off = [], [], 0
+    for V, F in meshes:
+        Vs.append(V)
+        Fs.append(F + off)
+        off += len(V)
+    return np.concatenate(Vs), np.concatenate(Fs)
+
+
+def _prep_cylinders():
+    tree = cylinders_tree()
+    meshes = leaves_of(tree)
+    nf = sum(len(F) for _, F in meshes)
+    return {"size": "cube + %d cyl, %s tri" % (len(meshes) - 1, human_count(nf)), "tree": tree,
+            "meshes": meshes, "out": workdir("boolean_cylinders.ply"),
+            "input_bytes": mesh_bytes_of(*meshes)}
+
+
+def _mf_batch_union(p):
+    import manifold3d
+    return _manifold_arrays(manifold3d.Manifold.batch_boolean(
+        [_manifold(V, F) for V, F in p["meshes"]], manifold3d.OpType.Add))
+
+
+def _igl_union_concat(p):
+    """One mesh_boolean: the cube against all cylinders as one operand (they are disjoint, so
+    the concatenation's winding number is 1 inside each, and its union is theirs)."""
+    import igl.copyleft.cgal
+    VB, FB = concat(p["meshes"][1:])
+    VA, FA = p["meshes"][0]
+    return igl.copyleft.cgal.mesh_boolean(VA, FA, VB, FB, "union")
+
+
+def _igl_union_pairwise(p):
+    import igl.copyleft.cgal
+    V, F = p["meshes"][0]
+    for VB, FB in p["meshes"][1:]:
+        V, F, _ = igl.copyleft.cgal.mesh_boolean(V, F, VB, FB, "union")
+    return V, F
+
+
+register(Workload(
+    name="boolean/cube-union-243-cylinders",
+    prepare=_prep_cylinders,
+    pymesh=lambda p: ["csg", p["tree"], "-o", p["out"]],
+    peers={"manifold3d": _mf_batch_union, "libigl": _igl_union_concat,
+           "libigl-pairwise": _igl_union_pairwise},
+    full_only={"libigl-pairwise": "243 successive mesh_boolean unions: minutes; run only with --full"},
+    mem_target=MEMORY_TARGET_BOOLEAN,
+    note="cube [-1,1]^3 ∪ %d cylinders (a %d×%d grid along z, r = %g, %d segments, z in [%g, %g]). "
+         "pymesh: one `csg` {\"union\": [cube, cyl...]} (reads %d PLY files); manifold3d: "
+         "Manifold.batch_boolean(all, Add); libigl: one mesh_boolean(cube, all cylinders "
+         "concatenated, 'union') (valid: they are disjoint); libigl-pairwise: 243 successive unions"
+         % (CYL_GRID[0] * CYL_GRID[1], CYL_GRID[0], CYL_GRID[1], CYL_RADIUS, CYL_SEGMENTS,
+            CYL_Z[0], CYL_Z[1], CYL_GRID[0] * CYL_GRID[1] + 1),
+    verify=_verify_solid(_manifold_volume(_mf_batch_union), "manifold3d"),
+))
+
+
+# --- boolean/menger-sponge-3 ---------------------------------------------------------------------
+MENGER_DEPTH = 3
+MENGER_MARGIN = 0.25      # the bars stick out of the unit cube by this much at both ends
+
+
+def menger_bars(depth):
+    """The holes of a Menger sponge of the unit cube as square prisms through the whole cube: a
+    point is removed iff, at some level k, two of its coordinates have ternary digit 1 there; for
+    each level k = 1..depth and long axis a, the bars are (3i+1..3i+2)/3^k × (3j+1..3j+2)/3^k in
+    the two other axes, i, j < 3^(k-1): 3·Σ 9^(k-1) bars (273 at depth 3)."""
+    bars = []
+    for k in range(1, depth + 1):
+        n = 3 ** (k - 1)
+        for a in range(3):
+            b, c = [x for x in range(3) if x != a]
+            for i in range(n):
+                for j in range(n):
+                    lo, hi = [0.0] * 3, [0.0] * 3
+                    lo[a], hi[a] = -MENGER_MARGIN, 1 + MENGER_MARGIN
+                    lo[b], hi[b] = (3 * i + 1) / 3 ** k, (3 * i + 2) / 3 ** k
+                    lo[c], hi[c] = (3 * j + 1) / 3 ** k, (3 * j + 2) / 3 ** k
+                    bars.append((tuple(lo), tuple(hi)))
+    return bars
+
+
+def menger_tree(depth=MENGER_DEPTH):
+    d = os.path.join(INPUTS, "menger%d" % depth)
+    want = "v%s menger %d %r" % (INPUT_VERSION, depth, MENGER_MARGIN)
+
+    def make(tree):
+        bars = menger_bars(depth)
+        log("  generating %s: the unit cube and %d bars ..." % (d, len(bars)))
+        _write_tri_ply(os.path.join(d, "cube.ply"), *box_surface((0, 0, 0), (1, 1, 1)))
+        leaves = []
+        for k, (lo, hi) in enumerate(bars):
+            name = "bar_%03d.ply" % k
+            _write_tri_ply(os.path.join(d, name), *box_surface(lo, hi))
+            leaves.append({"mesh": name})
+        with open(tree + ".tmp", "w") as fh:
+            json.dump({"difference": [{"mesh": "cube.ply"}, {"union": leaves}]}, fh)
+        os.replace(tree + ".tmp", tree)
+
+    return _cached(os.path.join(d, "tree.json"), want, make)
+
+
+def _prep_menger():
+    tree = menger_tree()
+    meshes = leaves_of(tree)
+    return {"size": "cube − ∪ %d bars" % (len(meshes) - 1), "tree": tree, "meshes": meshes,
+            "out": workdir("boolean_menger%d.ply" % MENGER_DEPTH), "input_bytes": mesh_bytes_of(*meshes)}
+
+
+def _mf_menger(p):
+    import manifold3d
+    bars = manifold3d.Manifold.batch_boolean([_manifold(V, F) for V, F in p["meshes"][1:]],
+                                             manifold3d.OpType.Add)
+    return _manifold_arrays(_manifold(*p["meshes"][0]) - bars)
+
+
+def _igl_menger(p):
+    """One mesh_boolean: the cube minus all bars as one (self-intersecting) operand: libigl's
+    winding-number semantics make that the union of the bars."""
+    import igl.copyleft.cgal
+    VB, FB = concat(p["meshes"][1:])
+    VA, FA = p["meshes"][0]
+    return igl.copyleft.cgal.mesh_boolean(VA, FA, VB, FB, "minus")
+
+
+register(Workload(
+    name="boolean/menger-sponge-3",
+    prepare=_prep_menger,
+    pymesh=lambda p: ["csg", p["tree"], "-o", p["out"]],
+    peers={"manifold3d": _mf_menger, "libigl": _igl_menger},
+    mem_target=MEMORY_TARGET_BOOLEAN,
+    note="Menger sponge of depth %d: the unit cube minus the union of its %d square bars (per level "
+         "k and axis, the prisms through the whole cube; many coplanar faces). pymesh: one `csg` "
+         "{\"difference\": [cube, {\"union\": [bars...]}]}; manifold3d: cube − batch_boolean(bars, "
+         "Add); libigl: one mesh_boolean(cube, bars concatenated, 'minus'). The volume is checked "
+         "against (20/27)^%d" % (MENGER_DEPTH, len(menger_bars(MENGER_DEPTH)), MENGER_DEPTH),
+    verify=_verify_solid(lambda p: (20.0 / 27.0) ** MENGER_DEPTH, "(20/27)^%d" % MENGER_DEPTH, tol=1e-12),
+))
+
+
+# --- selfintersect/detect-icosphere-r8 ------------------------------------------------------------
+def _prep_detect():
+    path = icosphere_file(8)
+    V, F = load_tri(path)
+    return {"size": size_text(len(F), os.path.getsize(path), len(V)), "path": path, "V": V, "F": F,
+            "elems": len(F), "pairs": workdir("selfintersect_r8.dmat")}
+
+
+def _igl_detect(p):
+    import igl.copyleft.cgal
+    return igl.copyleft.cgal.remesh_self_intersections(p["V"], p["F"], detect_only=True)[2]
+
+
+def _pml_detect(p):
+    pml = _pymeshlab()
+    ms = pml.MeshSet()
+    ms.add_mesh(pml.Mesh(p["V"], p["F"].astype("int32")))
+    ms.compute_selection_by_self_intersections_per_face()
+    return ms.current_mesh().selected_face_number()
+
+
+def _verify_no_pairs(p):
+    """pymesh's --output .dmat (binary: "0 0", then "cols rows"): the icosphere is clean."""
+    with open(p["pairs"], "rb") as fh:
+        head = [fh.readline().split() for _ in range(2)]
+    rows = int(head[1][1]) if head[0] == [b"0", b"0"] else int(head[0][1])
+    p.setdefault("info", []).append("pymesh found %d intersecting pairs (expected 0)" % rows)
+    return None if rows == 0 else "pymesh reports %d intersecting pairs on a clean icosphere" % rows
+
+
+register(Workload(
+    name="selfintersect/detect-icosphere-r8",
+    prepare=_prep_detect,
+    pymesh=lambda p: ["self-intersections", p["path"], "--output", p["pairs"]],
+    peers={"libigl": _igl_detect, "pymeshlab": _pml_detect},
+    elem_rate="tri",
+    rate_target=(DETECT_TARGET, "self-intersection detection ≥ 1.5 M tri/s"),
+    note="self-intersection detection on the clean 1.3M-face icosphere (0 pairs). pymesh: "
+         "self-intersections FILE --output pairs.dmat (read + detect); libigl: "
+         "copyleft.cgal.remesh_self_intersections(detect_only=True); pymeshlab: "
+         "compute_selection_by_self_intersections_per_face",
+    verify=_verify_no_pairs,
+))
+
+# ----------------------------------------------------------------------------------------------
 # Running and reporting
 # ----------------------------------------------------------------------------------------------
 
@@ -1191,6 +1750,9 @@ def run_workload(w, exe, runs, skip_pymesh=False):
             if problem:
                 row["note"] += "; " + problem
                 row["pymesh"]["verify_problem"] = problem
+        if p.get("info"):                 # what verify measured on pymesh's output
+            row["note"] += "; " + "; ".join(p["info"])
+            row["pymesh"]["checked"] = p["info"]
     if w.mbps == "input" and p.get("verts") is not None:
         mb = mesh_bytes(p["dim"], p["verts"], p["k"], p["elems"])
         row["memory"] = {"file_bytes": p["bytes"], "mesh_bytes": mb,
@@ -1198,14 +1760,33 @@ def run_workload(w, exe, runs, skip_pymesh=False):
                          "peak_rss": (row["pymesh"] or {}).get("peak_rss")}
         if row["memory"]["peak_rss"]:
             row["memory"]["ratio"] = row["memory"]["peak_rss"] / row["memory"]["budget_bytes"]
+    elif w.mem_target and p.get("input_bytes"):
+        # against the operands' in-memory size. The column has a ~10 MB floor (the spawner), so a
+        # small row is judged only when its RSS is beyond what that floor explains (≥ 100 MB) or
+        # its budget is large (target × input ≥ 100 MB)
+        rss = (row["pymesh"] or {}).get("peak_rss")
+        row["memory"] = {"kind": "input", "mesh_bytes": p["input_bytes"],
+                         "budget_bytes": p["input_bytes"], "peak_rss": rss, "target": w.mem_target,
+                         "judged": w.mem_target * p["input_bytes"] >= 100e6 or (rss or 0) >= 100e6}
+        if rss:
+            row["memory"]["ratio"] = rss / p["input_bytes"]
+    if w.rate_target:
+        row["rate_target"] = {"per_s": w.rate_target[0], "label": w.rate_target[1]}
     if w.target:
         row["target"] = {"mb_per_s": w.target[0], "label": w.target[1], "stated": w.target[2]}
+    skipped = []
     for peer, fn in w.peers.items():
         if not peer_available(peer):
             row["peers"][peer] = {"best": None, "missing": True}
             continue
+        if peer in w.full_only and not FULL:
+            row["peers"][peer] = {"best": None, "skipped": w.full_only[peer]}
+            skipped.append("%s not run (%s)" % (peer, w.full_only[peer]))
+            continue
         log("  %s" % peer)
         row["peers"][peer] = measure(peer, lambda fn=fn: fn(p))
+    if skipped:
+        row["note"] += "; " + "; ".join(skipped)
     if cleanup:
         cleanup()
     pm = (row["pymesh"] or {}).get("best")
@@ -1217,7 +1798,7 @@ def run_workload(w, exe, runs, skip_pymesh=False):
 def cell(res):
     if res is None:
         return "-"
-    if res.get("missing"):
+    if res.get("missing") or res.get("skipped"):
         return "-"
     if res.get("error"):
         return "ERR"
@@ -1251,13 +1832,29 @@ def memory_table(rows):
     body = []
     for r in rows:
         m = r.get("memory")
-        if not m:
+        if not m or m.get("kind") == "input":
             continue
         q = m.get("ratio")
         body.append([r["workload"], fmt_mb(m["file_bytes"]), fmt_mb(m["mesh_bytes"]),
                      fmt_mb(m["budget_bytes"]), fmt_mb(m["peak_rss"]),
                      "%.2f" % q if q is not None else "-",
                      "-" if q is None else ("yes" if q <= MEMORY_TARGET else "NO")])
+    return render(head, body) if body else ""
+
+
+def input_memory_table(rows):
+    """Per boolean row: pymesh's peak RSS against the operands' in-memory size."""
+    head = ["row", "input meshes", "pymesh peak RSS", "RSS/input", "target", "ok"]
+    body = []
+    for r in rows:
+        m = r.get("memory")
+        if not m or m.get("kind") != "input":
+            continue
+        q = m.get("ratio")
+        ok = "-" if q is None else (("yes" if q <= m["target"] else "NO") if m["judged"]
+                                     else "(floor)")
+        body.append([r["workload"], fmt_mb(m["mesh_bytes"]), fmt_mb(m["peak_rss"]),
+                     "%.1f" % q if q is not None else "-", "≤ %g×" % m["target"], ok])
     return render(head, body) if body else ""
 
 
@@ -1276,8 +1873,20 @@ def target_misses(rows):
             if q is not None and q > 1:
                 out.append("  %s: slower than %s (%s vs %s, ratio %.2f)" % (
                     r["workload"], peer, fmt_time(pm.get("best")), fmt_time(r["peers"][peer]["best"]), q))
+        rt = r.get("rate_target")
+        if rt and pm.get("elems_per_s") is not None and pm["elems_per_s"] < rt["per_s"]:
+            out.append("  %s: %.2f M/s < %s" % (r["workload"], pm["elems_per_s"] / 1e6, rt["label"]))
+        if (rt or r.get("memory", {}).get("kind") == "input") and pm.get("error"):
+            out.append("  %s: pymesh failed (%s)" % (r["workload"], pm["error"]))
+        if pm.get("verify_problem"):
+            out.append("  %s: %s" % (r["workload"], pm["verify_problem"]))
         m = r.get("memory") or {}
-        if m.get("ratio") is not None and m["ratio"] > MEMORY_TARGET:
+        if m.get("kind") == "input":
+            if m.get("ratio") is not None and m["judged"] and m["ratio"] > m["target"]:
+                out.append("  %s: peak RSS %s = %.1f × the input meshes (%s) > %g×" % (
+                    r["workload"], fmt_mb(m["peak_rss"]), m["ratio"], fmt_mb(m["mesh_bytes"]),
+                    m["target"]))
+        elif m.get("ratio") is not None and m["ratio"] > MEMORY_TARGET:
             out.append("  %s: peak RSS %s = %.2f × (file + mesh = %s) > %g×" % (
                 r["workload"], fmt_mb(m["peak_rss"]), m["ratio"], fmt_mb(m["budget_bytes"]), MEMORY_TARGET))
     return out
@@ -1297,16 +1906,61 @@ def table(rows, peers):
     return render(head, body)
 
 
+def boolean_summary(rows):
+    """Closing lines for issue 6: pymesh/manifold3d at every icosphere order (target ≤ 1.0 from
+    order 6, aim 0.6), the libigl and pymeshlab ratios where they ran, the other boolean rows and
+    the detection rate."""
+    def ratio(r, peer):
+        q = r["ratios"].get(peer)
+        return "%.2f" % q if q is not None else "-"
+
+    def t(res):
+        return "ERR" if res and res.get("error") else fmt_time((res or {}).get("best"))
+    out = []
+    ico = [r for r in rows if r["workload"].startswith("boolean/icosphere-difference-r")]
+    if ico:
+        out.append("boolean icosphere difference, ratio pymesh/peer (< 1: pymesh faster; issue 6: "
+                   "pymesh/manifold3d ≤ 1.0 from order 6, aim 0.6):")
+        for r in ico:
+            order = r["workload"].rsplit("-r", 1)[1]
+            out.append("  order %s (%s): pymesh %s, manifold3d %s → %s; libigl %s → %s; pymeshlab %s → %s" % (
+                order, r["size"], t(r["pymesh"]), t(r["peers"].get("manifold3d")), ratio(r, "manifold3d"),
+                t(r["peers"].get("libigl")), ratio(r, "libigl"), t(r["peers"].get("pymeshlab")),
+                ratio(r, "pymeshlab")))
+    for r in rows:
+        if r["workload"] in ("boolean/cube-union-243-cylinders", "boolean/menger-sponge-3"):
+            parts = ["%s %s → %s" % (peer, t(res), ratio(r, peer)) for peer, res in r["peers"].items()
+                     if not res.get("missing") and not res.get("skipped")]
+            out.append("%s: pymesh %s; %s" % (r["workload"], t(r["pymesh"]), "; ".join(parts)))
+            for c in (r["pymesh"] or {}).get("checked", []):
+                out.append("  " + c)
+        if r["workload"].startswith("selfintersect/"):
+            pm = r["pymesh"] or {}
+            rate = pm.get("elems_per_s")
+            out.append("%s (%s): pymesh %s = %s M tri/s (target ≥ %.1f M tri/s); %s" % (
+                r["workload"], r["size"], t(pm), "%.2f" % (rate / 1e6) if rate else "-",
+                DETECT_TARGET / 1e6, "; ".join("%s %s → %s" % (peer, t(res), ratio(r, peer))
+                                               for peer, res in r["peers"].items())))
+    return ("\n" + "\n".join(out) + "\n") if out else ""
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--quick", action="store_true", help="skip the slow workloads (icosphere r8)")
+    ap.add_argument("--quick", action="store_true", help="skip the slow workloads (icosphere r8: generate, boolean)")
     ap.add_argument("--only", help="run workloads whose name contains PATTERN (or matches it as a glob)")
     ap.add_argument("--pymesh", help="pymesh binary (default: $PYMESH_BIN, else target/release/pymesh)")
     ap.add_argument("--runs", type=int, default=3, help="timed runs after the warm-up (default 3)")
     ap.add_argument("--no-pymesh", action="store_true", help="time the peers only")
+    ap.add_argument("--full", action="store_true",
+                    help="also run the slow peers some rows leave out (libigl/pymeshlab booleans "
+                         "beyond icosphere order %d, libigl's pairwise cylinder unions)" % BOOL_PEER_MAX_ORDER)
+    ap.add_argument("--timeout", type=float, default=600.0,
+                    help="kill a pymesh run after this many seconds (default 600); the row shows ERR")
     ap.add_argument("--list", action="store_true", help="list the workloads and exit")
     ap.add_argument("--json", default=os.path.join(OUT, "results.json"), help="where to write results")
     args = ap.parse_args()
+    global FULL, PYMESH_TIMEOUT
+    FULL, PYMESH_TIMEOUT = args.full, args.timeout
 
     selected = []
     for w in WORKLOADS:
@@ -1368,6 +2022,12 @@ def main():
     if mem:
         text += ("\npeak memory of pymesh on the read rows (ru_maxrss of the subprocess; mesh = "
                  "8·dim·V + 4·k·elements bytes; target ≤ %g×):\n" % MEMORY_TARGET) + mem + "\n"
+    mem = input_memory_table(rows)
+    if mem:
+        text += ("\npeak memory of pymesh on the boolean rows against the operands' in-memory "
+                 "size (8·3·V + 4·3·F per mesh); target ≤ %g×, judged where target × input or the "
+                 "RSS is ≥ 100 MB, else the spawner's ~10 MB floor dominates, marked (floor)):\n"
+                 % MEMORY_TARGET_BOOLEAN) + mem + "\n"
     misses = target_misses(rows)
     if exe:
         text += ("\npymesh below target or slower than a peer ((*) = target class applied by analogy):\n"
@@ -1389,6 +2049,7 @@ def main():
                 parts.append("pymesh/%s = %.2f" % (peer, q))
         text += "\nbinary STL read (%s): pymesh %s; %s\n" % (
             r["size"], cell(r["pymesh"]), "; ".join(parts) if parts else "no ratio (pymesh or peers missing)")
+    text += boolean_summary(rows)
     print(text)
     with open(args.json, "w") as fh:
         json.dump({"machine": info, "runs": args.runs, "quick": args.quick, "rows": rows}, fh, indent=2)
