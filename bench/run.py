@@ -2026,7 +2026,7 @@ def main():
     if mem:
         text += ("\npeak memory of pymesh on the boolean rows against the operands' in-memory "
                  "size (8·3·V + 4·3·F per mesh); target ≤ %g×, judged where target × input or the "
-                 "RSS is ≥ 100 MB, else the spawner's ~10 MB floor dominates, marked (floor)):\n"
+                 "RSS is ≥ 100 MB, else the spawner's ~10 MB floor dominates, marked (floor):\n"
                  % MEMORY_TARGET_BOOLEAN) + mem + "\n"
     misses = target_misses(rows)
     if exe:
