@@ -612,7 +612,20 @@ pub fn fix(g: &Global, a: FixArgs) -> Result<Status> {
         DetailArg::High => cleanup::Detail::High,
     };
     run_op(g, "fix", &a.io, |m| {
-        let (mesh, i) = cleanup::fix_mesh(m, detail)?;
+        // Step 5 through the arrangement engine: only when there is something to resolve.
+        let resolve = |m: &Mesh| -> std::result::Result<(Mesh, usize), String> {
+            let found = pymesh_boolean::detect_self_intersection(m).map_err(|e| e.to_string())?;
+            if found.pairs.is_empty() {
+                return Ok((m.clone(), 0));
+            }
+            let (out, info) =
+                pymesh_boolean::resolve_self_intersection(m).map_err(|e| e.to_string())?;
+            Ok((out, info.num_intersecting_pairs))
+        };
+        let hooks = cleanup::FixHooks {
+            resolve_self_intersection: Some(&resolve),
+        };
+        let (mesh, i) = cleanup::fix_mesh_with(m, detail, &hooks)?;
         let steps: Vec<Value> = i
             .steps
             .iter()
@@ -652,6 +665,8 @@ pub fn fix(g: &Global, a: FixArgs) -> Result<Status> {
         }
         let mut fields = Map::new();
         hausdorff_fields(m, &mesh, &mut fields)?;
+        // The output's own check, as meshstat reports it.
+        fields.extend(crate::commands::boolean::self_intersection_keys(&mesh));
         fields.insert("target_length".into(), json!(i.target_length));
         fields.insert("steps".into(), Value::Array(steps));
         fields.insert("skipped".into(), Value::Array(skipped));

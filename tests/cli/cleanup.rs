@@ -563,7 +563,17 @@ fn fix_keeps_closed_manifolds_and_their_genus() {
             0,
             "{name}"
         );
-        assert_eq!(r["skipped"].as_array().unwrap().len(), 2);
+        // Step 5 ran (and found nothing to resolve); the outer hull is not built yet.
+        assert_eq!(r["skipped"].as_array().unwrap().len(), 1);
+        assert_eq!(r["num_self_intersections"], 0, "{name}");
+        assert!(
+            r["steps"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .any(|s| s["step"] == "resolve_self_intersection"
+                    && s["num_intersecting_pairs"] == 0)
+        );
         let h = r["hausdorff_relative"].as_f64().unwrap();
         eprintln!("fix --detail low {name}: hausdorff {h:.5} of the diagonal");
         assert!(h <= 0.01, "{name}: Hausdorff {h} of the diagonal");

@@ -7,8 +7,10 @@
 //! 4. up to 10 rounds, until the vertex count stops changing: collapse edges of at
 //!    most 1e-6, collapse edges of at most L preserving features, remove obtuse
 //!    triangles above 150° (100 iterations);
-//! 5. resolve self-intersections and 7. keep the outer hull: these need the exact
-//!    arrangement engine, which pymesh does not have yet; they are listed as skipped;
+//! 5. resolve self-intersections: through [`FixHooks::resolve_self_intersection`]
+//!    (the arrangement engine lives in `pymesh-boolean`, which the caller passes in),
+//!    run when it finds intersecting faces; skipped (and listed) without the hook;
+//! 7. keep the outer hull: not built yet (listed as skipped);
 //! 6. and 8. remove duplicated faces;
 //! 9. remove obtuse triangles above 179° (5 iterations);
 //! 10. remove isolated vertices.
@@ -68,12 +70,34 @@ pub struct FixInfo {
     pub skipped: Vec<(&'static str, &'static str)>,
 }
 
+/// What [`fix_mesh_with`] may call that this crate does not have.
+#[derive(Default)]
+pub struct FixHooks<'a> {
+    /// Resolves the self-intersections of a mesh: `(resolved mesh, number of
+    /// intersecting pairs found)`; the mesh is returned unchanged when there are none.
+    #[allow(clippy::type_complexity)]
+    pub resolve_self_intersection:
+        Option<&'a (dyn Fn(&Mesh) -> Result<(Mesh, usize), String> + Sync)>,
+}
+
+/// Runs the pipeline of the module doc on a triangle mesh, without step 5.
+///
+/// # Errors
+/// As [`fix_mesh_with`].
+pub fn fix_mesh(mesh: &Mesh, detail: Detail) -> Result<(Mesh, FixInfo), AlgoError> {
+    fix_mesh_with(mesh, detail, &FixHooks::default())
+}
+
 /// Runs the pipeline of the module doc on a triangle mesh.
 ///
 /// # Errors
 /// [`AlgoError::InvalidMesh`] for a mesh without triangles or with quads; errors
-/// of the steps (none are expected for a valid mesh).
-pub fn fix_mesh(mesh: &Mesh, detail: Detail) -> Result<(Mesh, FixInfo), AlgoError> {
+/// of the steps (none are expected for a valid mesh), the hook's included.
+pub fn fix_mesh_with(
+    mesh: &Mesh,
+    detail: Detail,
+    hooks: &FixHooks,
+) -> Result<(Mesh, FixInfo), AlgoError> {
     if mesh.vertex_per_face != 3 || mesh.faces.is_empty() {
         return Err(AlgoError::InvalidMesh(
             "fix_mesh needs a triangle mesh with faces (use quad-to-tri first)".into(),
@@ -92,16 +116,7 @@ pub fn fix_mesh(mesh: &Mesh, detail: Detail) -> Result<(Mesh, FixInfo), AlgoErro
     let mut info = FixInfo {
         target_length: target,
         steps: Vec::new(),
-        skipped: vec![
-            (
-                "resolve_self_intersection",
-                "needs the exact arrangement engine (not built yet)",
-            ),
-            (
-                "compute_outer_hull",
-                "needs the exact arrangement engine (not built yet)",
-            ),
-        ],
+        skipped: vec![("compute_outer_hull", "the outer hull is not built yet")],
     };
     let mut m = mesh.clone();
     let step = |info: &mut FixInfo, name, round, m: &Mesh, counts| {
@@ -176,6 +191,27 @@ pub fn fix_mesh(mesh: &Mesh, detail: Detail) -> Result<(Mesh, FixInfo), AlgoErro
         if m.num_vertices() == before {
             break;
         }
+    }
+    match hooks.resolve_self_intersection {
+        Some(resolve) => {
+            let (next, pairs) = resolve(&m).map_err(AlgoError::InvalidMesh)?;
+            m = next;
+            m.attributes.remove("face_sources");
+            step(
+                &mut info,
+                "resolve_self_intersection",
+                0,
+                &m,
+                vec![("num_intersecting_pairs", pairs)],
+            );
+        }
+        None => info.skipped.insert(
+            0,
+            (
+                "resolve_self_intersection",
+                "needs the arrangement engine (pymesh-boolean): run by the CLI",
+            ),
+        ),
     }
     let (next, _) = super::remove_duplicated_faces(&m, false);
     m = next;

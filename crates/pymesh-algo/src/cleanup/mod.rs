@@ -22,7 +22,7 @@ pub use degenerate::{
 };
 pub use duplicated_faces::remove_duplicated_faces;
 pub use duplicated_vertices::{remove_duplicated_vertices, remove_duplicated_vertices_raw};
-pub use fix::{Detail, fix_mesh};
+pub use fix::{Detail, FixHooks, fix_mesh, fix_mesh_with};
 pub use isolated::{remove_isolated_vertices, remove_isolated_vertices_raw, tet_boundary};
 pub use merge::merge_meshes;
 pub use obtuse::{ObtuseInfo, remove_obtuse_triangles, remove_obtuse_triangles_raw};
