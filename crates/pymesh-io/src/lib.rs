@@ -30,6 +30,7 @@ mod drc;
 mod error;
 mod medit;
 mod msh;
+mod numfmt;
 mod obj;
 mod off;
 mod ply;

@@ -236,33 +236,62 @@ const ROWS: usize = 1 << 13;
 
 /// Writes `rows` text rows, `row(i, buf)` appending row `i` to `buf`: chunks of rows
 /// are formatted in parallel, a window at a time (bounded memory), and written in
-/// order, so the output is the same for any thread count.
+/// order, so the output is the same for any thread count. With several threads the
+/// calling thread writes one window out while the pool formats the next, and the
+/// two windows' buffers are reused (no fresh pages to fault in for every window).
 pub(crate) fn write_rows(
     w: &mut dyn std::io::Write,
     rows: usize,
     row: impl Fn(usize, &mut Vec<u8>) + Sync,
 ) -> std::io::Result<()> {
-    use rayon::prelude::*;
-    let window = ROWS * 4 * rayon::current_num_threads().max(1);
-    let mut start = 0;
+    let threads = rayon::current_num_threads().max(1);
+    let chunks = 4 * threads;
+    let window = ROWS * chunks;
+    let fill = |bufs: &mut [Vec<u8>], start: usize| fill_window(bufs, start, rows, &row);
+    let mut ready = vec![Vec::new(); chunks];
+    let mut spare = vec![Vec::new(); chunks];
+    fill(&mut ready, 0);
+    let mut start = window;
     while start < rows {
-        let end = rows.min(start + window);
-        let bufs: Vec<Vec<u8>> = (start..end)
-            .step_by(ROWS)
-            .collect::<Vec<_>>()
-            .into_par_iter()
-            .map(|a| {
-                let mut b = Vec::with_capacity(64 * ROWS);
-                for r in a..end.min(a + ROWS) {
-                    row(r, &mut b);
-                }
-                b
-            })
-            .collect();
-        for b in bufs {
-            w.write_all(&b)?;
+        if threads == 1 {
+            // -j 1: one thread, no overlap.
+            write_all(w, &ready)?;
+            fill(&mut ready, start);
+        } else {
+            let mut written = Ok(());
+            rayon::in_place_scope(|s| {
+                s.spawn(|_| fill(&mut spare, start));
+                written = write_all(w, &ready);
+            });
+            written?;
+            std::mem::swap(&mut ready, &mut spare);
         }
-        start = end;
+        start += window;
+    }
+    write_all(w, &ready)
+}
+
+/// Formats rows `start..` (at most [`ROWS`] per buffer, and fewer than `rows`) into
+/// `bufs`, in parallel.
+fn fill_window(
+    bufs: &mut [Vec<u8>],
+    start: usize,
+    rows: usize,
+    row: &(impl Fn(usize, &mut Vec<u8>) + Sync),
+) {
+    use rayon::prelude::*;
+    bufs.par_iter_mut().enumerate().for_each(|(j, b)| {
+        b.clear();
+        let a = start.saturating_add(j * ROWS);
+        for r in a..rows.min(a.saturating_add(ROWS)) {
+            row(r, b);
+        }
+    });
+}
+
+fn write_all(w: &mut dyn std::io::Write, bufs: &[Vec<u8>]) -> std::io::Result<()> {
+    for b in bufs {
+        w.write_all(b)?;
     }
     Ok(())
 }
@@ -270,43 +299,82 @@ pub(crate) fn write_rows(
 /// Appends `x` as the shortest decimal that reads back to the same value (`f64`, or
 /// `f32` with `float`), in exponent form outside 1e-5 ≤ |x| < 1e16 so that extreme
 /// values stay short (plain `{}` prints 1e300 with 301 digits, which numpy-based
-/// readers reject).
+/// readers reject). The bytes are those of `{}` / `{:e}` ([`crate::numfmt`]).
 #[inline]
 pub(crate) fn push_num(buf: &mut Vec<u8>, x: f64, float: bool) {
-    use std::io::Write;
+    use crate::numfmt::{push_f32, push_f64};
     // The range is that of the value printed (an f32 may round across 1e-5 or 1e16);
-    // NaN and infinities print as `NaN`, `inf` either way. Writing to a Vec cannot fail.
-    let _ = if float {
+    // NaN and infinities print as `NaN`, `inf` either way.
+    if float {
         let y = x as f32;
         let a = y.abs();
-        if a == 0.0 || (1e-5..1e16).contains(&a) {
-            write!(buf, "{y}")
-        } else {
-            write!(buf, "{y:e}")
-        }
+        push_f32(buf, y, !(a == 0.0 || (1e-5..1e16).contains(&a)));
     } else {
         let a = x.abs();
-        if a == 0.0 || (1e-5..1e16).contains(&a) {
-            write!(buf, "{x}")
-        } else {
-            write!(buf, "{x:e}")
-        }
-    };
+        push_f64(buf, x, !(a == 0.0 || (1e-5..1e16).contains(&a)));
+    }
 }
+
+/// The two-digit strings "00" to "99", so that integers are written two digits per
+/// division.
+const PAIRS: &[u8; 200] = b"\
+0001020304050607080910111213141516171819\
+2021222324252627282930313233343536373839\
+4041424344454647484950515253545556575859\
+6061626364656667686970717273747576777879\
+8081828384858687888990919293949596979899";
 
 /// Appends a decimal integer (without the formatting machinery: indices dominate
 /// the size of text meshes).
 #[inline]
-pub(crate) fn push_uint(buf: &mut Vec<u8>, mut v: u64) {
+pub(crate) fn push_uint(buf: &mut Vec<u8>, v: u64) {
+    match u32::try_from(v) {
+        Ok(v) if v < 100_000_000 => push_small_uint(buf, v),
+        _ => push_big_uint(buf, v),
+    }
+}
+
+/// Up to 8 digits, built in one 64-bit word and stored at once: digits written one
+/// pair at a time into a scratch array and copied out stalled on every number
+/// (narrow stores read back by a wider load).
+#[inline]
+fn push_small_uint(buf: &mut Vec<u8>, v: u32) {
+    let n = v.checked_ilog10().map_or(1, |l| l as usize + 1);
+    // Little-endian: the first byte in memory is the most significant digit.
+    let word = u64::from(four_digits(v / 10_000)) | u64::from(four_digits(v % 10_000)) << 32;
+    // Drop the leading zeros; the 8 - n bytes past the number are cut off again.
+    let bytes = (word >> (8 * (8 - n))).to_le_bytes();
+    buf.extend_from_slice(&bytes);
+    buf.truncate(buf.len() - (8 - n));
+}
+
+/// The four ASCII digits of `x` < 10000 (with leading zeros), first digit lowest.
+#[inline]
+fn four_digits(x: u32) -> u32 {
+    let pair = |p: u32| {
+        let i = p as usize * 2;
+        u32::from(u16::from_le_bytes([PAIRS[i], PAIRS[i + 1]]))
+    };
+    pair(x / 100) | pair(x % 100) << 16
+}
+
+/// Any `u64`, two digits per division.
+fn push_big_uint(buf: &mut Vec<u8>, mut v: u64) {
     let mut tmp = [0u8; 20];
     let mut i = tmp.len();
-    loop {
+    while v >= 100 {
+        let r = (v % 100) as usize * 2;
+        v /= 100;
+        i -= 2;
+        tmp[i..i + 2].copy_from_slice(&PAIRS[r..r + 2]);
+    }
+    if v >= 10 {
+        let r = v as usize * 2;
+        i -= 2;
+        tmp[i..i + 2].copy_from_slice(&PAIRS[r..r + 2]);
+    } else {
         i -= 1;
-        tmp[i] = b'0' + (v % 10) as u8;
-        v /= 10;
-        if v == 0 {
-            break;
-        }
+        tmp[i] = b'0' + v as u8;
     }
     buf.extend_from_slice(&tmp[i..]);
 }
@@ -339,6 +407,80 @@ mod tests {
             coord(b"abc", 7).unwrap_err().to_string(),
             "line 7: expected a number, found 'abc'"
         );
+    }
+
+    /// `push_num` as it was, through std's formatter: the reference of the new one.
+    fn push_num_std(buf: &mut Vec<u8>, x: f64, float: bool) {
+        use std::io::Write;
+        let _ = if float {
+            let y = x as f32;
+            let a = y.abs();
+            if a == 0.0 || (1e-5..1e16).contains(&a) {
+                write!(buf, "{y}")
+            } else {
+                write!(buf, "{y:e}")
+            }
+        } else {
+            let a = x.abs();
+            if a == 0.0 || (1e-5..1e16).contains(&a) {
+                write!(buf, "{x}")
+            } else {
+                write!(buf, "{x:e}")
+            }
+        };
+    }
+
+    #[test]
+    fn push_num_is_byte_identical_to_std() {
+        let mut vals = vec![0.0, -0.0, 1e-5, 1e16, f64::NAN, f64::INFINITY, -f64::INFINITY];
+        for k in -330..=310 {
+            let p: f64 = format!("1e{k}").parse().unwrap();
+            vals.extend([p, p.next_up(), p.next_down(), -p, 3.3 * p]);
+        }
+        // f32 rounding across the range ends.
+        vals.extend([9.9999997e-6, 9.99999999e15, 1.0000000001e16, 0.99999999e-5]);
+        let mut seed = 0x1234_5678_9ABC_DEF0u64;
+        for _ in 0..100_000 {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            vals.push(f64::from_bits(seed));
+            vals.push((seed >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0);
+        }
+        for x in vals {
+            for float in [false, true] {
+                let (mut a, mut b) = (Vec::new(), Vec::new());
+                push_num(&mut a, x, float);
+                push_num_std(&mut b, x, float);
+                assert_eq!(a, b, "{:#x} float={float}", x.to_bits());
+            }
+        }
+    }
+
+    #[test]
+    fn integers_are_written_as_std_writes_them() {
+        let mut vals = vec![0u64, 9, 10, 99, 100, 101, 999, 1000, u64::MAX, u64::MAX - 1];
+        for k in 0..20 {
+            let p = 10u64.pow(k);
+            vals.extend([p - 1, p, p + 1, p.saturating_mul(3), p.saturating_mul(7).saturating_add(5)]);
+        }
+        let mut seed = 0x9E37_79B9_7F4A_7C15u64;
+        for _ in 0..100_000 {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            vals.extend([seed, seed >> 32, seed >> 45]);
+        }
+        for v in vals {
+            let mut b = Vec::new();
+            push_uint(&mut b, v);
+            assert_eq!(b, v.to_string().as_bytes());
+            for i in [v as i64, (v as i64).wrapping_neg(), i64::MIN, i64::MAX] {
+                let mut b = Vec::new();
+                push_int(&mut b, i);
+                assert_eq!(b, i.to_string().as_bytes());
+            }
+        }
     }
 
     #[test]
