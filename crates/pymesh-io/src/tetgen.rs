@@ -983,13 +983,18 @@ pub(crate) fn write_node(mesh: &Mesh, opts: &WriteOptions) -> Result<Vec<Part>, 
         let fm = int_attr(mesh, "face_marker", Domain::Face)?;
         let mut out = Vec::new();
         writeln!(out, "{} {}", mesh.num_faces(), u8::from(fm.is_some()))?;
-        for (i, f) in mesh.face_iter().enumerate() {
-            write!(out, "{i} {} {} {}", f[0], f[1], f[2])?;
-            if let Some(m) = &fm {
-                write!(out, " {}", m[i])?;
+        write_rows(&mut out, mesh.num_faces(), |i, b| {
+            push_uint(b, i as u64);
+            for &v in mesh.face(i) {
+                b.push(b' ');
+                push_uint(b, u64::from(v));
             }
-            out.push(b'\n');
-        }
+            if let Some(m) = &fm {
+                b.push(b' ');
+                push_int(b, m[i]);
+            }
+            b.push(b'\n');
+        })?;
         parts.push(Part {
             extension: Some("face"),
             bytes: out,
