@@ -496,7 +496,33 @@ struct FastPart {
     min_vn: i64,
     counts: Counts,
     faces: usize,
-    arities: std::collections::BTreeMap<usize, usize>,
+    arities: Arities,
+}
+
+/// Faces per arity: small arities in an array (a map lookup per face took a tenth
+/// of the one-pass parse), larger ones in a map.
+#[derive(Default)]
+struct Arities {
+    small: [usize; 8],
+    large: std::collections::BTreeMap<usize, usize>,
+}
+
+impl Arities {
+    #[inline]
+    fn add(&mut self, k: usize) {
+        match self.small.get_mut(k) {
+            Some(n) => *n += 1,
+            None => *self.large.entry(k).or_insert(0) += 1,
+        }
+    }
+
+    /// Adds the counts into `map` (only arities that occurred).
+    fn add_to(&self, map: &mut std::collections::BTreeMap<usize, usize>) {
+        let small = self.small.iter().enumerate().filter(|(_, n)| **n > 0);
+        for (k, &n) in small.chain(self.large.iter().map(|(k, n)| (*k, n))) {
+            *map.entry(k).or_insert(0) += n;
+        }
+    }
 }
 
 /// Parses a chunk without knowing what precedes it; `None` on anything unusual
@@ -588,7 +614,7 @@ fn fast_chunk(text: &[u8], line0: usize) -> Option<FastPart> {
                     }
                 }
                 p.faces += 1;
-                *p.arities.entry(corners.len()).or_insert(0) += 1;
+                p.arities.add(corners.len());
                 if corners.len() < 3 {
                     c.small_faces += 1;
                 } else {
@@ -643,9 +669,7 @@ fn read_one_pass(texts: &[&[u8]], line_bases: &[usize], info: &mut ReadInfo) -> 
         verts.extend_from_slice(&p.verts);
         polys.append(p.polys);
         faces += p.faces;
-        for (k, n) in p.arities {
-            *arities.entry(k).or_insert(0) += n;
-        }
+        p.arities.add_to(&mut arities);
         c.merge(p.counts);
     }
     // Positive references are checked against the final counts (forward references

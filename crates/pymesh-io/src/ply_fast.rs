@@ -375,11 +375,7 @@ fn read_ascii(body: &[u8], header: &Header, info: &mut ReadInfo) -> Option<Mesh>
     }
     let records: Vec<usize> = texts
         .par_iter()
-        .map(|t| {
-            t.split(|&c| c == b'\n')
-                .filter(|l| !l.trim_ascii().is_empty())
-                .count()
-        })
+        .map(|t| records_in(t).count())
         .collect();
     if records.iter().sum::<usize>() != nv + nf {
         return None;
@@ -449,9 +445,7 @@ fn read_ascii(body: &[u8], header: &Header, info: &mut ReadInfo) -> Option<Mesh>
         .zip(vs.into_par_iter().zip(vas))
         .zip(fs.into_par_iter().zip(fas))
         .all(|((text, (v, va)), (f, fa))| {
-            let mut lines = text
-                .split(|&c| c == b'\n')
-                .filter(|l| !l.trim_ascii().is_empty());
+            let mut lines = records_in(text);
             let wv = nscalar_v - dim;
             for i in 0..v.len() / dim {
                 let v = &mut v[i * dim..(i + 1) * dim];
@@ -550,7 +544,8 @@ fn tokens(line: &[u8]) -> crate::text::Tokens<'_> {
     crate::text::tokens(line)
 }
 
-/// The non-blank lines of `text` (blank as the record loop's `trim_ascii`).
+/// The non-blank lines of `text` (blank as the record loop's `trim_ascii`), found
+/// with memchr rather than a byte-at-a-time split.
 fn records_in(text: &[u8]) -> impl Iterator<Item = &[u8]> {
     let mut start = 0;
     memchr::memchr_iter(b'\n', text)

@@ -96,8 +96,9 @@ pub(crate) fn number(tok: &[u8], line: usize) -> Result<f64, IoError> {
 
 /// Error when a text file holds NUL bytes (it is binary data, not text).
 pub(crate) fn check_no_nul(b: &[u8], what: &str) -> Result<(), IoError> {
-    if let Some(pos) = b.iter().position(|&c| c == 0) {
-        let line = 1 + b[..pos].iter().filter(|&&c| c == b'\n').count();
+    // memchr (SIMD): a byte loop here took 8% of an OBJ read.
+    if let Some(pos) = memchr::memchr(0, b) {
+        let line = 1 + memchr::memchr_iter(b'\n', &b[..pos]).count();
         return Err(IoError::parse(
             line,
             format!("binary data (NUL byte) in a text {what} file"),
