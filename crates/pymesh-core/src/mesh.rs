@@ -211,15 +211,21 @@ impl Mesh {
         if nv > u32::MAX as usize {
             return Err(MeshError::TooManyVertices(nv));
         }
-        // Parallel scans; `position_first` keeps the first offender in array order.
+        // Branch-free folds (vectorised) over large chunks in parallel decide whether
+        // there is an offender; only then is the first one looked for, in index order.
+        // (A short-circuiting `position_first` per element was ~30x slower.)
         use rayon::prelude::*;
-        const MIN: usize = 1 << 16;
-        if let Some(pos) = self
+        const CHUNK: usize = 1 << 16;
+        let all_finite = self
             .vertices
-            .par_iter()
-            .with_min_len(MIN)
-            .position_first(|x| !x.is_finite())
-        {
+            .par_chunks(CHUNK)
+            .all(|c| c.iter().fold(true, |ok, x| ok & x.is_finite()));
+        if !all_finite {
+            let pos = self
+                .vertices
+                .iter()
+                .position(|x| !x.is_finite())
+                .unwrap_or(0);
             return Err(MeshError::NonFiniteVertex {
                 vertex: pos / self.dim,
                 value: self.vertices[pos],
@@ -229,11 +235,12 @@ impl Mesh {
             ("face", &self.faces, self.vertex_per_face),
             ("voxel", &self.voxels, self.vertex_per_voxel),
         ] {
-            if let Some(pos) = data
-                .par_iter()
-                .with_min_len(MIN)
-                .position_first(|&i| i as usize >= nv)
-            {
+            let max = data
+                .par_chunks(CHUNK)
+                .map(|c| c.iter().fold(0u32, |m, &i| m.max(i)))
+                .max();
+            if max.is_some_and(|m| m as usize >= nv) {
+                let pos = data.iter().position(|&i| i as usize >= nv).unwrap_or(0);
                 return Err(MeshError::IndexOutOfBounds {
                     what,
                     element: pos / k,
