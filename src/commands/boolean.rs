@@ -6,7 +6,9 @@ use std::time::Instant;
 
 use anyhow::{Context, Result, anyhow, bail};
 use pymesh_algo::carry;
-use pymesh_boolean::{BooleanInfo, BooleanOp, CsgTree, csg, detect_self_intersection};
+use pymesh_boolean::{
+    BooleanInfo, BooleanOp, CsgTree, SelfIntersections, csg, detect_self_intersection,
+};
 use pymesh_core::{Domain, Matrix, Mesh};
 use pymesh_io::Data;
 use serde_json::{Map, Value, json};
@@ -21,26 +23,22 @@ use crate::report::{envelope, output_entry, read_entry, to_text, write_report};
 /// The meshstat self-intersection keys of a mesh (`info --self-intersection`); `null`s
 /// for a mesh that is not a 3D triangle mesh.
 pub(crate) fn self_intersection_keys(mesh: &Mesh) -> Map<String, Value> {
+    keys_of(detect_self_intersection(mesh).ok().as_ref())
+}
+
+fn keys_of(d: Option<&SelfIntersections>) -> Map<String, Value> {
     let mut m = Map::new();
-    match detect_self_intersection(mesh) {
-        Ok(d) => {
-            m.insert("self_intersect".into(), json!(!d.pairs.is_empty()));
-            m.insert("num_self_intersections".into(), json!(d.pairs.len()));
-            m.insert(
-                "num_coplanar_intersecting_faces".into(),
-                json!(d.num_coplanar_faces()),
-            );
-        }
-        Err(_) => {
-            for k in [
-                "self_intersect",
-                "num_self_intersections",
-                "num_coplanar_intersecting_faces",
-            ] {
-                m.insert(k.into(), Value::Null);
-            }
-        }
-    }
+    let (a, b, c) = match d {
+        Some(d) => (
+            json!(!d.pairs.is_empty()),
+            json!(d.pairs.len()),
+            json!(d.num_coplanar_faces()),
+        ),
+        None => (Value::Null, Value::Null, Value::Null),
+    };
+    m.insert("self_intersect".into(), a);
+    m.insert("num_self_intersections".into(), b);
+    m.insert("num_coplanar_intersecting_faces".into(), c);
     m
 }
 
@@ -68,7 +66,7 @@ pub fn self_intersections(_g: &Global, a: SelfIntersectionsArgs) -> Result<Statu
         });
         plan.write_data(&data)?;
     }
-    let mut fields = self_intersection_keys(&mesh);
+    let mut fields = keys_of(Some(&d));
     fields.insert("pairs".into(), json!(d.pairs));
     fields.insert("num_degenerate_faces".into(), json!(d.degenerate.len()));
     fields.insert("degenerate_faces".into(), json!(d.degenerate));

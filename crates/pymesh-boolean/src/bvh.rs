@@ -46,9 +46,15 @@ impl Aabb {
         b
     }
 
-    #[inline]
+    /// Closed overlap, without branches (the hot test of every traversal).
+    #[inline(always)]
     pub fn overlaps(&self, o: &Aabb) -> bool {
-        (0..3).all(|k| self.lo[k] <= o.hi[k] && o.lo[k] <= self.hi[k])
+        (self.lo[0] <= o.hi[0])
+            & (o.lo[0] <= self.hi[0])
+            & (self.lo[1] <= o.hi[1])
+            & (o.lo[1] <= self.hi[1])
+            & (self.lo[2] <= o.hi[2])
+            & (o.lo[2] <= self.hi[2])
     }
 
     /// Whether the segment `p → q` may meet the box: a slab test on the box grown by a
@@ -195,15 +201,21 @@ impl Bvh {
         );
     }
 
-    /// Every pair `(i, j)`, `i < j`, of overlapping boxes (closed test): a simultaneous
-    /// descent of the tree against itself, in parallel near the root. The order is
-    /// the descent's (parallel branches are concatenated in a fixed order), the same
-    /// for any thread count.
+    /// Every pair `(i, j)`, `i < j`, of overlapping boxes (closed test), in the order
+    /// of [`Self::self_join`].
     pub fn overlapping_pairs(&self) -> Vec<(u32, u32)> {
+        self.self_join(&|i, j| Some((i, j)))
+    }
+
+    /// `f(i, j)` for every pair `i < j` of overlapping boxes, keeping the `Some`s: a
+    /// simultaneous descent of the tree against itself, in parallel near the root, so
+    /// the pairs are never stored. The order is the descent's (parallel branches are
+    /// concatenated in a fixed order), the same for any thread count.
+    pub fn self_join<T: Send>(&self, f: &(impl Fn(u32, u32) -> Option<T> + Sync)) -> Vec<T> {
         if self.nodes.is_empty() {
             return Vec::new();
         }
-        self.pairs_within(0)
+        self.join_within(0, f)
     }
 
     fn is_leaf(&self, n: u32) -> bool {
@@ -219,20 +231,20 @@ impl Bvh {
         &self.order[node.index as usize..(node.index + node.count) as usize]
     }
 
-    /// Pairs inside node `a`: sequentially into `out` for small subtrees, in parallel
-    /// (three branches, concatenated in order) for large ones.
-    fn pairs_within(&self, a: u32) -> Vec<(u32, u32)> {
+    /// The join inside node `a`: sequential for small subtrees, three parallel
+    /// branches (concatenated in order) for large ones.
+    fn join_within<T: Send>(&self, a: u32, f: &(impl Fn(u32, u32) -> Option<T> + Sync)) -> Vec<T> {
         if self.is_leaf(a) || self.nodes[a as usize].index - a <= 8192 {
             let mut out = Vec::new();
-            self.within_into(a, &mut out, &mut Vec::new());
+            self.within_into(a, &mut out, &mut Vec::new(), f);
             return out;
         }
         let (l, r) = self.children(a);
         let ((mut x, y), z) = rayon::join(
-            || rayon::join(|| self.pairs_within(l), || self.pairs_within(r)),
+            || rayon::join(|| self.join_within(l, f), || self.join_within(r, f)),
             || {
                 let mut out = Vec::new();
-                self.between_into(l, r, &mut out, &mut Vec::new());
+                self.between_into(l, r, &mut out, &mut Vec::new(), f);
                 out
             },
         );
@@ -242,26 +254,39 @@ impl Bvh {
         x
     }
 
-    fn within_into(&self, a: u32, out: &mut Vec<(u32, u32)>, stack: &mut Vec<(u32, u32)>) {
+    fn within_into<T>(
+        &self,
+        a: u32,
+        out: &mut Vec<T>,
+        stack: &mut Vec<(u32, u32)>,
+        f: &impl Fn(u32, u32) -> Option<T>,
+    ) {
         if self.is_leaf(a) {
             let ids = self.leaf_boxes(a);
             for (x, &i) in ids.iter().enumerate() {
                 for &j in &ids[x + 1..] {
                     if self.boxes[i as usize].overlaps(&self.boxes[j as usize]) {
-                        out.push((i.min(j), i.max(j)));
+                        out.extend(f(i.min(j), i.max(j)));
                     }
                 }
             }
             return;
         }
         let (l, r) = self.children(a);
-        self.within_into(l, out, stack);
-        self.within_into(r, out, stack);
-        self.between_into(l, r, out, stack);
+        self.within_into(l, out, stack, f);
+        self.within_into(r, out, stack, f);
+        self.between_into(l, r, out, stack, f);
     }
 
-    /// Pairs between nodes `a` and `b`; `stack` is scratch space.
-    fn between_into(&self, a: u32, b: u32, out: &mut Vec<(u32, u32)>, stack: &mut Vec<(u32, u32)>) {
+    /// The join between nodes `a` and `b`; `stack` is scratch space.
+    fn between_into<T>(
+        &self,
+        a: u32,
+        b: u32,
+        out: &mut Vec<T>,
+        stack: &mut Vec<(u32, u32)>,
+        f: &impl Fn(u32, u32) -> Option<T>,
+    ) {
         stack.clear();
         stack.push((a, b));
         while let Some((a, b)) = stack.pop() {
@@ -277,7 +302,7 @@ impl Bvh {
                         let bi = &self.boxes[i as usize];
                         for &j in self.leaf_boxes(b) {
                             if bi.overlaps(&self.boxes[j as usize]) {
-                                out.push((i.min(j), i.max(j)));
+                                out.extend(f(i.min(j), i.max(j)));
                             }
                         }
                     }

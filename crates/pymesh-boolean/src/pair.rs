@@ -142,7 +142,7 @@ pub fn classify(s: &Soup, fa: u32, fb: u32) -> Contact {
     let mut shared_buf = [0u32; 3];
     let mut ns = 0;
     for v in ta {
-        if tb.contains(&v) {
+        if has(&tb, v) {
             shared_buf[ns] = v;
             ns += 1;
         }
@@ -156,11 +156,11 @@ pub fn classify(s: &Soup, fa: u32, fb: u32) -> Contact {
     // Sides of each triangle's vertices against the other's plane. When the vertices
     // not shared are strictly on one side, the triangle meets the other's plane only at
     // the shared vertices: no intersection beyond them.
-    let sb = tb.map(|v| if ta.contains(&v) { 0 } else { s.side(fa, v) });
+    let sb = tb.map(|v| if has(&ta, v) { 0 } else { s.side(fa, v) });
     if one_side(sb, tb, &ta) {
         return Contact::None;
     }
-    let sa = ta.map(|v| if tb.contains(&v) { 0 } else { s.side(fb, v) });
+    let sa = ta.map(|v| if has(&tb, v) { 0 } else { s.side(fb, v) });
     if one_side(sa, ta, &tb) {
         return Contact::None;
     }
@@ -230,12 +230,18 @@ fn shared_edge(s: &Soup, fa: u32, fb: u32, shared: &[u32]) -> Contact {
     }
 }
 
+/// Whether triangle `t` uses vertex `v` (no iterator adaptors: this is the hot path).
+#[inline(always)]
+fn has(t: &[u32; 3], v: u32) -> bool {
+    (t[0] == v) | (t[1] == v) | (t[2] == v)
+}
+
 /// Whether the vertices of `t` not in `other` all have the same strict side.
 #[inline]
 fn one_side(s: [i8; 3], t: [u32; 3], other: &[u32; 3]) -> bool {
     let mut sign = 0i8;
     for i in 0..3 {
-        if other.contains(&t[i]) {
+        if has(other, t[i]) {
             continue;
         }
         if s[i] == 0 || (sign != 0 && s[i] != sign) {

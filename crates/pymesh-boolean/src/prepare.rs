@@ -97,19 +97,11 @@ impl Prepared {
     /// the order of the result does not depend on the thread count.
     pub fn contacts(&self) -> Vec<(u32, u32, Contact)> {
         let soup = self.soup();
-        let pairs = self.bvh().overlapping_pairs();
-        let chunks: Vec<Vec<(u32, u32, Contact)>> = pairs
-            .par_chunks(4096)
-            .map(|ch| {
-                ch.iter()
-                    .filter_map(|&(i, j)| {
-                        let c = classify(&soup, i, j);
-                        (c != Contact::None).then_some((i, j, c))
-                    })
-                    .collect()
-            })
-            .collect();
-        let mut all = chunks.concat();
+        let classify_pair = |i: u32, j: u32| {
+            let c = classify(&soup, i, j);
+            (c != Contact::None).then_some((i, j, c))
+        };
+        let mut all = self.bvh().self_join(&classify_pair);
         all.sort_unstable_by_key(|&(i, j, _)| (i, j));
         all
     }

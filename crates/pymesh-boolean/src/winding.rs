@@ -166,33 +166,52 @@ pub fn label(
         }
         j
     };
-    // Edges of the representatives, sorted: an edge used by exactly two groups joins
-    // them into one patch (consistently oriented when they use it in opposite
-    // directions).
-    let mut edges: Vec<(u32, u32, u32, bool)> = (0..ng)
-        .into_par_iter()
-        .flat_map_iter(|g| {
-            let r = faces[group(g)[0] as usize];
-            (0..3).map(move |i| {
-                let (a, b) = (r[i], r[(i + 1) % 3]);
-                (a.min(b), a.max(b), g as u32, a < b)
-            })
-        })
-        .collect();
-    edges.par_sort_unstable();
+    // Patches: an edge used by exactly two groups joins them (consistently oriented
+    // when they use it in opposite directions). The groups around each vertex, by a
+    // counting sort, find each edge's users without sorting the edges.
+    let nverts = pts.len();
+    let mut count = vec![0u32; nverts + 1];
+    for g in 0..ng {
+        for &v in &faces[group(g)[0] as usize] {
+            count[v as usize + 1] += 1;
+        }
+    }
+    for v in 0..nverts {
+        count[v + 1] += count[v];
+    }
+    let mut fill = count.clone();
+    let mut around = vec![0u32; count[nverts] as usize];
+    for g in 0..ng {
+        for &v in &faces[group(g)[0] as usize] {
+            around[fill[v as usize] as usize] = g as u32;
+            fill[v as usize] += 1;
+        }
+    }
     let mut forest = ParityForest::new(ng);
-    let mut i = 0;
-    while i < edges.len() {
-        let mut j = i + 1;
-        while j < edges.len() && (edges[j].0, edges[j].1) == (edges[i].0, edges[i].1) {
-            j += 1;
+    for g in 0..ng {
+        let r = faces[group(g)[0] as usize];
+        for i in 0..3 {
+            let (a, b) = (r[i], r[(i + 1) % 3]);
+            // The other groups with both a and b (each edge handled from its lower group).
+            let mut users = 0;
+            let mut other = (u32::MAX, false);
+            for &h in &around[count[a as usize] as usize..count[a as usize + 1] as usize] {
+                if h as usize == g {
+                    continue;
+                }
+                let t = faces[group(h as usize)[0] as usize];
+                if let Some(k) = (0..3).find(|&k| t[k] == b) {
+                    if t.contains(&a) {
+                        users += 1;
+                        // h uses the edge a → b when a precedes b in its cycle.
+                        other = (h, t[(k + 2) % 3] == a);
+                    }
+                }
+            }
+            if users == 1 && other.0 > g as u32 {
+                forest.union(g as u32, other.0, other.1);
+            }
         }
-        if j - i == 2 && edges[i].2 != edges[i + 1].2 {
-            let (g, dg) = (edges[i].2, edges[i].3);
-            let (h, dh) = (edges[i + 1].2, edges[i + 1].3);
-            forest.union(g, h, dg == dh);
-        }
-        i = j;
     }
     let mut root = vec![0u32; ng];
     let mut flip = vec![false; ng];

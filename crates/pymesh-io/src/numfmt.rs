@@ -325,7 +325,11 @@ mod tests {
         for exp in [false, true] {
             let mut got = Vec::new();
             push_f64(&mut got, x, exp);
-            let want = if exp { format!("{x:e}") } else { format!("{x}") };
+            let want = if exp {
+                format!("{x:e}")
+            } else {
+                format!("{x}")
+            };
             assert_eq!(
                 String::from_utf8(got).unwrap(),
                 want,
@@ -339,7 +343,11 @@ mod tests {
         for exp in [false, true] {
             let mut got = Vec::new();
             push_f32(&mut got, x, exp);
-            let want = if exp { format!("{x:e}") } else { format!("{x}") };
+            let want = if exp {
+                format!("{x:e}")
+            } else {
+                format!("{x}")
+            };
             assert_eq!(
                 String::from_utf8(got).unwrap(),
                 want,
@@ -388,7 +396,14 @@ mod tests {
         ];
         for k in -325..=309 {
             let p: f64 = format!("1e{k}").parse().unwrap();
-            for x in [p, -p, p.next_up(), p.next_down(), 2.5 * p, 9.999999999999999 * p] {
+            for x in [
+                p,
+                -p,
+                p.next_up(),
+                p.next_down(),
+                2.5 * p,
+                9.999999999999999 * p,
+            ] {
                 v.push(x);
             }
         }
@@ -426,7 +441,10 @@ mod tests {
                 check64(-x);
             }
         }
-        for m in (1..1u32 << 24).step_by(2).filter(|m| m % 64 == 1 || *m < 20_000) {
+        for m in (1..1u32 << 24)
+            .step_by(2)
+            .filter(|m| m % 64 == 1 || *m < 20_000)
+        {
             for k in -30..30 {
                 let x = m as f32 * 2f32.powi(k);
                 check32(x);
@@ -485,7 +503,11 @@ mod tests {
                 a.clear();
                 b.clear();
                 ours(a, x, exp);
-                let _ = if exp { write!(b, "{x:e}") } else { write!(b, "{x}") };
+                let _ = if exp {
+                    write!(b, "{x:e}")
+                } else {
+                    write!(b, "{x}")
+                };
                 assert_eq!(a, b, "{x} exp={exp}");
             }
         }

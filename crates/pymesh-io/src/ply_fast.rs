@@ -373,10 +373,7 @@ fn read_ascii(body: &[u8], header: &Header, info: &mut ReadInfo) -> Option<Mesh>
         texts.push(&body[from..e]);
         from = e;
     }
-    let records: Vec<usize> = texts
-        .par_iter()
-        .map(|t| records_in(t).count())
-        .collect();
+    let records: Vec<usize> = texts.par_iter().map(|t| records_in(t).count()).collect();
     if records.iter().sum::<usize>() != nv + nf {
         return None;
     }

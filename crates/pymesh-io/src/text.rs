@@ -433,7 +433,15 @@ mod tests {
 
     #[test]
     fn push_num_is_byte_identical_to_std() {
-        let mut vals = vec![0.0, -0.0, 1e-5, 1e16, f64::NAN, f64::INFINITY, -f64::INFINITY];
+        let mut vals = vec![
+            0.0,
+            -0.0,
+            1e-5,
+            1e16,
+            f64::NAN,
+            f64::INFINITY,
+            -f64::INFINITY,
+        ];
         for k in -330..=310 {
             let p: f64 = format!("1e{k}").parse().unwrap();
             vals.extend([p, p.next_up(), p.next_down(), -p, 3.3 * p]);
@@ -463,7 +471,13 @@ mod tests {
         let mut vals = vec![0u64, 9, 10, 99, 100, 101, 999, 1000, u64::MAX, u64::MAX - 1];
         for k in 0..20 {
             let p = 10u64.pow(k);
-            vals.extend([p - 1, p, p + 1, p.saturating_mul(3), p.saturating_mul(7).saturating_add(5)]);
+            vals.extend([
+                p - 1,
+                p,
+                p + 1,
+                p.saturating_mul(3),
+                p.saturating_mul(7).saturating_add(5),
+            ]);
         }
         let mut seed = 0x9E37_79B9_7F4A_7C15u64;
         for _ in 0..100_000 {
