@@ -200,12 +200,12 @@ pub fn label(
                     continue;
                 }
                 let t = faces[group(h as usize)[0] as usize];
-                if let Some(k) = (0..3).find(|&k| t[k] == b) {
-                    if t.contains(&a) {
-                        users += 1;
-                        // h uses the edge a → b when a precedes b in its cycle.
-                        other = (h, t[(k + 2) % 3] == a);
-                    }
+                if let Some(k) = (0..3).find(|&k| t[k] == b)
+                    && t.contains(&a)
+                {
+                    users += 1;
+                    // h uses the edge a → b when a precedes b in its cycle.
+                    other = (h, t[(k + 2) % 3] == a);
                 }
             }
             if users == 1 && other.0 > g as u32 {
