@@ -381,7 +381,7 @@ impl Arrangement<'_> {
             .iter()
             .flatten()
             .copied()
-            .filter(|&v| !self.points.is_explicit(v))
+            .filter(|&v| !self.points.is_input(v))
             .collect();
         new.sort_unstable();
         new.dedup();

@@ -32,6 +32,10 @@ pub struct Points<'a> {
     explicit: &'a [[f64; 3]],
     faces: &'a [[u32; 3]],
     implicit: Vec<ImplicitPoint>,
+    /// For each implicit point, its coordinates when they are exactly doubles (an
+    /// axis-aligned cut of input doubles, say): it is then used as an explicit point,
+    /// so every predicate on it takes the fast path.
+    snapped: Vec<Option<[f64; 3]>>,
     by_key: HashMap<PointKey, u32>,
     grid: HashMap<[i64; 3], Vec<u32>>,
     cell: f64,
@@ -62,6 +66,7 @@ impl<'a> Points<'a> {
             explicit,
             faces,
             implicit: Vec::new(),
+            snapped: Vec::new(),
             by_key: HashMap::new(),
             grid: HashMap::new(),
             cell,
@@ -83,14 +88,24 @@ impl<'a> Points<'a> {
         let n = self.explicit.len();
         if (id as usize) < n {
             PointRef::Explicit(self.explicit[id as usize])
+        } else if let Some(p) = self.snapped[id as usize - n] {
+            PointRef::Explicit(p)
         } else {
             PointRef::Implicit(&self.implicit[id as usize - n])
         }
     }
 
-    /// Whether `id` is an input position.
+    /// Whether point `id` has exactly double coordinates (an input position, or a
+    /// constructed point that happens to be one): it needs no rounding.
     #[inline]
     pub fn is_explicit(&self, id: u32) -> bool {
+        let n = self.explicit.len();
+        (id as usize) < n || self.snapped[id as usize - n].is_some()
+    }
+
+    /// Whether `id` is an input position (not a constructed point).
+    #[inline]
+    pub fn is_input(&self, id: u32) -> bool {
         (id as usize) < self.explicit.len()
     }
 
@@ -186,6 +201,7 @@ impl<'a> Points<'a> {
             Some(q) => match self.find(PointRef::Implicit(&q)) {
                 Some(id) => id,
                 None => {
+                    self.snapped.push(exactly_doubles(&q));
                     self.implicit.push(q);
                     let id = (self.len() - 1) as u32;
                     self.add_to_grid(id);
@@ -196,4 +212,19 @@ impl<'a> Points<'a> {
         self.by_key.insert(key, id);
         id
     }
+}
+
+/// The point's coordinates, when they are exactly doubles.
+fn exactly_doubles(q: &ImplicitPoint) -> Option<[f64; 3]> {
+    let h = q.exact();
+    let mut out = [0.0; 3];
+    for (k, o) in out.iter_mut().enumerate() {
+        let f = h[k].ratio_to_f64(&h[3])?;
+        let back = pymesh_predicates::Dyadic::from_f64(f)? * h[3].clone();
+        if back != h[k] {
+            return None;
+        }
+        *o = f + 0.0;
+    }
+    Some(out)
 }

@@ -428,35 +428,65 @@ impl<F: Fn(u32, u32, u32) -> i8, G: Fn(u32, u32, u32, u32) -> i8> Triangulation<
     }
 
     /// Triangulates a simple counter-clockwise polygon by ear clipping (an ear: a
-    /// strictly convex corner whose closed triangle holds no other vertex).
-    fn ear_clip(&self, mut poly: Vec<u32>) -> Result<Vec<[u32; 3]>, TriangulateError> {
-        let mut out = Vec::with_capacity(poly.len().saturating_sub(2));
-        while poly.len() > 3 {
-            let n = poly.len();
-            let ear = (0..n).find(|&i| {
-                let (u, v, w) = (poly[(i + n - 1) % n], poly[i], poly[(i + 1) % n]);
-                self.o(u, v, w) > 0
-                    && poly.iter().all(|&x| {
-                        x == u
-                            || x == v
-                            || x == w
-                            || self.o(u, v, x) < 0
-                            || self.o(v, w, x) < 0
-                            || self.o(w, u, x) < 0
-                    })
-            });
-            let Some(i) = ear else {
-                return Err(TriangulateError::Degenerate);
-            };
-            out.push([poly[(i + n - 1) % n], poly[i], poly[(i + 1) % n]]);
-            poly.remove(i);
+    /// strictly convex corner whose closed triangle holds no other vertex). Each
+    /// corner's ear status is kept and only the two neighbours of a clipped ear are
+    /// re-tested, so the work is O(m²) for m corners.
+    fn ear_clip(&self, poly: Vec<u32>) -> Result<Vec<[u32; 3]>, TriangulateError> {
+        let m = poly.len();
+        let mut out = Vec::with_capacity(m.saturating_sub(2));
+        if m < 3 {
+            return Ok(out);
         }
-        if poly.len() == 3 {
-            if self.o(poly[0], poly[1], poly[2]) <= 0 {
+        // A circular doubly linked list over the corners.
+        let mut next: Vec<usize> = (0..m).map(|i| (i + 1) % m).collect();
+        let mut prev: Vec<usize> = (0..m).map(|i| (i + m - 1) % m).collect();
+        let mut alive = vec![true; m];
+        let is_ear = |i: usize, next: &[usize], prev: &[usize], alive: &[bool]| -> bool {
+            let (u, v, w) = (poly[prev[i]], poly[i], poly[next[i]]);
+            if self.o(u, v, w) <= 0 {
+                return false;
+            }
+            (0..m).all(|k| {
+                let x = poly[k];
+                !alive[k]
+                    || x == u
+                    || x == v
+                    || x == w
+                    || self.o(u, v, x) < 0
+                    || self.o(v, w, x) < 0
+                    || self.o(w, u, x) < 0
+            })
+        };
+        let mut ear: Vec<bool> = (0..m).map(|i| is_ear(i, &next, &prev, &alive)).collect();
+        let mut left = m;
+        let mut i = 0;
+        let mut misses = 0;
+        while left > 3 {
+            if alive[i] && ear[i] {
+                let (p, n) = (prev[i], next[i]);
+                out.push([poly[p], poly[i], poly[n]]);
+                alive[i] = false;
+                next[p] = n;
+                prev[n] = p;
+                left -= 1;
+                ear[p] = is_ear(p, &next, &prev, &alive);
+                ear[n] = is_ear(n, &next, &prev, &alive);
+                i = p;
+                misses = 0;
+                continue;
+            }
+            i = if alive[i] { next[i] } else { (i + 1) % m };
+            misses += 1;
+            if misses > 2 * m {
                 return Err(TriangulateError::Degenerate);
             }
-            out.push([poly[0], poly[1], poly[2]]);
         }
+        let i = (0..m).find(|&k| alive[k]).unwrap_or(0);
+        let t = [poly[i], poly[next[i]], poly[next[next[i]]]];
+        if self.o(t[0], t[1], t[2]) <= 0 {
+            return Err(TriangulateError::Degenerate);
+        }
+        out.push(t);
         Ok(out)
     }
 }
