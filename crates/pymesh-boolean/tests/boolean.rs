@@ -220,3 +220,32 @@ fn icosphere_difference() {
     let (va, vi) = (volume(&a), volume(&run(&a, &b, Intersection)));
     assert!((volume(&d) - (va - vi)).abs() < 1e-9);
 }
+
+#[test]
+fn rotated_touches_match_pymesh() {
+    let unit = cube([0.0; 3], [1.0; 3]);
+    let place = |axis: [f64; 3], angle: f64| {
+        let r = rotate(axis, angle);
+        map(&unit, move |p| {
+            let q = r(p);
+            [q[0] + 0.5, q[1] + 0.5, q[2] + 1.0]
+        })
+    };
+    // face_corner_touch: the copy turned so that its diagonal (1,1,1) points up, its
+    // lowest corner on the top face at (0.5, 0.5, 1).
+    let corner = place([1.0, -1.0, 0.0], (1.0 / 3f64.sqrt()).acos());
+    let u = run(&unit, &corner, Union);
+    let f = flags(&u);
+    assert_eq!(
+        (f.v, f.f, f.closed, f.manifold, f.components),
+        (16, 26, true, false, 1)
+    );
+    // face_edge_touch: turned so that (1,0,1) points up, its lowest edge on the top face.
+    let edge = place([0.0, -1.0, 0.0], std::f64::consts::FRAC_PI_4);
+    let u = run(&unit, &edge, Union);
+    let f = flags(&u);
+    assert_eq!(
+        (f.v, f.f, f.closed, f.manifold, f.components),
+        (17, 30, true, false, 1)
+    );
+}

@@ -171,7 +171,7 @@ fn named_configurations() {
 fn random_rigid_motions_of_a_cube_pair() {
     let unit = cube([-0.5; 3], [0.5; 3]);
     let mut r = Rng(2026);
-    let n = if cfg!(debug_assertions) { 200 } else { 1000 };
+    let n = 1000;
     let mut failed = Vec::new();
     for i in 0..n {
         let axis = [r.next() - 0.5, r.next() - 0.5, r.next() - 0.5];
