@@ -362,16 +362,21 @@ impl<F: Fn(u32, u32, u32) -> i8, G: Fn(u32, u32, u32, u32) -> i8> Triangulation<
         for id in removed {
             self.remove(id);
         }
-        let mut upper = vec![a, end];
-        upper.extend(left.iter().rev());
-        let mut lower = vec![a];
-        lower.extend(right.iter());
-        lower.push(end);
-        for t in self
-            .ear_clip(upper)?
-            .into_iter()
-            .chain(self.ear_clip(lower)?)
-        {
+        // The two sides, each an edge-visible polygon on the new edge: left of a → end
+        // (chain from a's side to end's side), and left of end → a.
+        let right_rev: Vec<u32> = right.iter().rev().copied().collect();
+        let mut tris = Vec::with_capacity(left.len() + right.len());
+        for (p, q, chain) in [(a, end, &left), (end, a, &right_rev)] {
+            let mut part = Vec::with_capacity(chain.len());
+            if self.pseudo_polygon(p, q, chain, &mut part).is_err() {
+                // Not expected (the chains see the edge); ear clipping is the fallback.
+                let mut poly = vec![p, q];
+                poly.extend(chain.iter().rev());
+                part = self.ear_clip(poly)?;
+            }
+            tris.extend(part);
+        }
+        for t in tris {
             self.add(t);
         }
         self.constrained.insert(undirected(a, end));
@@ -425,6 +430,33 @@ impl<F: Fn(u32, u32, u32) -> i8, G: Fn(u32, u32, u32, u32) -> i8> Triangulation<
                 stack.push((a.min(b), a.max(b)));
             }
         }
+    }
+
+    /// Triangulates the polygon `p, q, chain reversed` whose chain lies left of `p → q`
+    /// and sees it (Anglada 1997): the chain vertex whose circle with `p, q` holds no
+    /// other chain vertex makes a triangle with `p → q`; both sides recurse.
+    fn pseudo_polygon(
+        &self,
+        p: u32,
+        q: u32,
+        chain: &[u32],
+        out: &mut Vec<[u32; 3]>,
+    ) -> Result<(), TriangulateError> {
+        if chain.is_empty() {
+            return Ok(());
+        }
+        let mut c = 0;
+        for k in 1..chain.len() {
+            if (self.incircle)(p, q, chain[c], chain[k]) > 0 {
+                c = k;
+            }
+        }
+        if self.o(p, q, chain[c]) <= 0 {
+            return Err(TriangulateError::Degenerate);
+        }
+        out.push([p, q, chain[c]]);
+        self.pseudo_polygon(p, chain[c], &chain[..c], out)?;
+        self.pseudo_polygon(chain[c], q, &chain[c + 1..], out)
     }
 
     /// Triangulates a simple counter-clockwise polygon by ear clipping (an ear: a

@@ -269,6 +269,24 @@ pub fn orient2d(a: PointRef, b: PointRef, c: PointRef, drop: usize) -> i8 {
             return s;
         }
     }
+    // One constructed point among input points (the common case in a cut face):
+    // rotate it last and use the line through the other two, (b − a) × (p − a) with
+    // p = (X/W, Y/W) scaled by W: small numbers times one big one.
+    let pts = [a, b, c];
+    let implicit: Vec<usize> = (0..3).filter(|&k| pts[k].explicit().is_none()).collect();
+    if let [k] = implicit[..] {
+        let (pa, pb, pp) = (pts[(k + 1) % 3], pts[(k + 2) % 3], pts[k]);
+        let (Some(ea), Some(eb), PointRef::Implicit(q)) = (pa.explicit(), pb.explicit(), pp) else {
+            unreachable!("one implicit point")
+        };
+        let h = q.exact();
+        let d = |x: f64| Dyadic::lift(x);
+        let (ax, ay) = (d(ea[i]), d(ea[j]));
+        let (dx, dy) = (d(eb[i]) - ax.clone(), d(eb[j]) - ay.clone());
+        let w = &h[3];
+        let det = dx * (h[j].clone() - ay * w.clone()) - dy * (h[i].clone() - ax * w.clone());
+        return det.signum() * w.signum();
+    }
     let rows = [a, b, c].map(|p| {
         let h = p.exact();
         [h[i].clone(), h[j].clone(), h[3].clone()]
