@@ -106,7 +106,7 @@ pub fn csg(operands: &[&Mesh], tree: &CsgTree) -> Result<(Mesh, BooleanInfo), Bo
     let mut kept_src: Vec<u32> = Vec::new();
     for g in 0..labels.num_groups() {
         let members = labels.group(g);
-        let (fin, bin) = (inside(&labels.front[g]), inside(&labels.back[g]));
+        let (fin, bin) = (inside(labels.front(g)), inside(labels.back(g)));
         if fin == bin {
             continue;
         }

@@ -250,33 +250,35 @@ fn crossings(coords: &[[f64; 3]], f: &[[u32; 3]], explicit: &[bool]) -> Vec<(u32
         points: coords,
         faces: f,
     };
-    let boxes: Vec<Aabb> = f
-        .par_iter()
-        .map(|t| Aabb::of(&t.map(|v| coords[v as usize])))
-        .collect();
-    let bvh = Bvh::new(boxes);
+    let face_box = |i: u32| Aabb::of(&f[i as usize].map(|v| coords[v as usize]));
+    // A small tree over the suspects; every face is queried against it (no tree over
+    // the whole output).
+    let sbvh = Bvh::new(suspects.iter().map(|&i| face_box(i)).collect());
     let is_suspect: std::collections::HashSet<u32> = suspects.iter().copied().collect();
-    let mut out: Vec<(u32, u32)> = suspects
-        .par_iter()
-        .flat_map_iter(|&i| {
-            let mut near = Vec::new();
-            bvh.for_each_overlap(&bvh.boxes()[i as usize], |j| {
-                if j != i {
-                    near.push(j);
-                }
-            });
-            near.sort_unstable();
+    let mut out: Vec<(u32, u32)> = (0..f.len() as u32)
+        .into_par_iter()
+        .flat_map_iter(|j| {
             let mut hits = Vec::new();
-            for j in near {
-                // Each suspect pair once; flat faces bound nothing.
-                if (is_suspect.contains(&j) && j < i) || (!explicit_face(f, explicit, j) && flat(j))
-                {
+            let mut near = Vec::new();
+            sbvh.for_each_overlap(&face_box(j), |k| near.push(suspects[k as usize]));
+            if near.is_empty() {
+                return hits;
+            }
+            let j_suspect = is_suspect.contains(&j);
+            // Flat faces bound nothing (a suspect is never flat).
+            if !j_suspect && !explicit_face(f, explicit, j) && flat(j) {
+                return hits;
+            }
+            near.sort_unstable();
+            let mut s2 = f[j as usize];
+            s2.sort_unstable();
+            for i in near {
+                // Each suspect pair once.
+                if i == j || (j_suspect && j < i) {
                     continue;
                 }
                 let mut s1 = f[i as usize];
-                let mut s2 = f[j as usize];
                 s1.sort_unstable();
-                s2.sort_unstable();
                 if s1 == s2 {
                     continue;
                 }

@@ -22,10 +22,11 @@ pub struct Labels {
     /// order of their representatives: group `g` is `members[start[g]..start[g + 1]]`.
     pub start: Vec<u32>,
     pub members: Vec<u32>,
-    /// Per group: winding numbers (one per operand) on the side the representative's
-    /// normal points to, then on the other side.
-    pub front: Vec<Vec<i32>>,
-    pub back: Vec<Vec<i32>>,
+    /// Per group, flat (`num_operands` per group): winding numbers on the side the
+    /// representative's normal points to, then on the other side.
+    front: Vec<i32>,
+    back: Vec<i32>,
+    num_operands: usize,
 }
 
 /// Fixed, irregular ray directions (tried in turn when a ray is degenerate).
@@ -303,7 +304,12 @@ pub fn label(
             Err(BooleanError::Internal("no non-degenerate ray found".into()))
         })
         .collect();
-    let mut patch_front: Vec<Option<(Vec<i32>, Vec<i32>)>> = vec![None; ng];
+    // Each patch's (front, back) of its root, by the root's rank among the roots.
+    let mut rank = vec![u32::MAX; ng];
+    for (k, &g) in roots.iter().enumerate() {
+        rank[g as usize] = k as u32;
+    }
+    let mut patch: Vec<(Vec<i32>, Vec<i32>)> = Vec::with_capacity(roots.len());
     for (&g, f0) in roots.iter().zip(fronts) {
         let f0 = f0?;
         let b0: Vec<i32> = f0
@@ -311,24 +317,28 @@ pub fn label(
             .zip(jump(g as usize))
             .map(|(a, b)| a + b)
             .collect();
-        patch_front[g as usize] = Some((f0, b0));
+        patch.push((f0, b0));
     }
-    let (front, back): (Vec<Vec<i32>>, Vec<Vec<i32>>) = (0..ng)
-        .into_par_iter()
-        .map(|g| {
-            let (f0, b0) = patch_front[root[g] as usize]
-                .as_ref()
-                .expect("every patch has a ray");
-            let fr = if flip[g] { b0.clone() } else { f0.clone() };
-            let bk: Vec<i32> = fr.iter().zip(jump(g)).map(|(a, b)| a + b).collect();
-            (fr, bk)
-        })
-        .unzip();
+    let k = num_operands;
+    let mut front = vec![0i32; ng * k];
+    let mut back = vec![0i32; ng * k];
+    front
+        .par_chunks_mut(k.max(1))
+        .zip(back.par_chunks_mut(k.max(1)))
+        .enumerate()
+        .for_each(|(g, (fr, bk))| {
+            let (f0, b0) = &patch[rank[root[g] as usize] as usize];
+            fr.copy_from_slice(if flip[g] { b0 } else { f0 });
+            for ((b, f), j) in bk.iter_mut().zip(fr.iter()).zip(jump(g)) {
+                *b = f + j;
+            }
+        });
     Ok(Labels {
         start,
         members,
         front,
         back,
+        num_operands: k,
     })
 }
 
@@ -339,6 +349,16 @@ impl Labels {
     }
 
     pub fn num_groups(&self) -> usize {
-        self.front.len()
+        self.start.len() - 1
+    }
+
+    /// Winding numbers (one per operand) in front of group `g`'s representative.
+    pub fn front(&self, g: usize) -> &[i32] {
+        &self.front[g * self.num_operands..(g + 1) * self.num_operands]
+    }
+
+    /// Winding numbers behind group `g`'s representative.
+    pub fn back(&self, g: usize) -> &[i32] {
+        &self.back[g * self.num_operands..(g + 1) * self.num_operands]
     }
 }
