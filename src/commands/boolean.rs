@@ -136,9 +136,13 @@ pub fn resolve(g: &Global, a: ResolveArgs) -> Result<Status> {
     run_op(g, "resolve-self-intersection", &a.io, |m| {
         let (mut out, i) = pymesh_boolean::resolve_self_intersection(m)?;
         let sources = attribute_map(&out, "face_sources");
-        let mut input = m.clone();
-        input.attributes.remove("face_sources");
-        carry::carry(&input, &mut out, Domain::Face, &sources);
+        // The input's face attributes follow their faces; the output's own
+        // face_sources (which an input attribute of that name would overwrite) stays.
+        let own = out.attributes.remove("face_sources");
+        carry::carry(m, &mut out, Domain::Face, &sources);
+        if let Some(a) = own {
+            out.attributes.insert("face_sources".into(), a);
+        }
         let mut info = Map::new();
         info.insert(
             "num_intersecting_pairs".into(),

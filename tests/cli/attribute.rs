@@ -7,22 +7,7 @@ use std::path::Path;
 use pymesh_core::{Domain, Matrix, Mesh};
 use serde_json::Value;
 
-use crate::common::{ok, pymesh, read, s, tmp};
-
-/// Runs `pymesh ARGS --report -` (the mesh going to a file) and parses the report.
-fn report(args: &[&str]) -> Value {
-    let out = pymesh()
-        .args(args)
-        .args(["--report", "-"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
-}
+use crate::common::{ok, pymesh, read, report, s, tmp};
 
 /// Runs a command that must fail with exit 2; returns its one-line stderr.
 fn fails(args: &[&str]) -> String {

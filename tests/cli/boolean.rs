@@ -7,21 +7,7 @@ use std::path::{Path, PathBuf};
 use pymesh_core::Mesh;
 use serde_json::Value;
 
-use crate::common::{corpus, info, ok, pymesh, read, s, tmp};
-
-fn report(args: &[&str]) -> Value {
-    let out = pymesh()
-        .args(args)
-        .args(["--report", "-"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "pymesh {args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("a JSON report")
-}
+use crate::common::{corpus, info, ok, pymesh, read, report, s, tmp};
 
 fn cube(dir: &Path, name: &str, lo: [f64; 3], hi: [f64; 3]) -> PathBuf {
     let p = dir.join(name);

@@ -4,9 +4,8 @@
 use std::path::{Path, PathBuf};
 
 use pymesh_core::Mesh;
-use serde_json::Value;
 
-use crate::common::{ok, pymesh, read, s, tmp};
+use crate::common::{ok, pymesh, read, report, s, tmp};
 
 fn write(dir: &Path, name: &str, mesh: &Mesh) -> PathBuf {
     let p = dir.join(name);
@@ -48,21 +47,6 @@ fn side_lengths(m: &Mesh) -> Vec<f64> {
                 .sqrt()
         })
         .collect()
-}
-
-/// Runs `pymesh ARGS --report -` (which must succeed) and parses the report.
-fn report(args: &[&str]) -> Value {
-    let out = pymesh()
-        .args(args)
-        .args(["--report", "-"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("report is JSON")
 }
 
 fn soup() -> Mesh {

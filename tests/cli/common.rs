@@ -44,6 +44,22 @@ pub fn info(args: &[&str]) -> Value {
     serde_json::from_slice(&out.stdout).expect("info prints JSON")
 }
 
+/// Runs `pymesh ARGS --report -` (which must succeed, the mesh going to a file) and
+/// parses the report.
+pub fn report(args: &[&str]) -> Value {
+    let out = pymesh()
+        .args(args)
+        .args(["--report", "-"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("the report is JSON")
+}
+
 /// Runs a pymesh command that must succeed.
 pub fn ok(args: &[&str]) {
     let out = pymesh().args(args).output().unwrap();

@@ -167,35 +167,38 @@ fn named_configurations() {
     assert!(failed.is_empty(), "{failed:#?}");
 }
 
-#[test]
-fn random_rigid_motions_of_a_cube_pair() {
-    let unit = cube([-0.5; 3], [0.5; 3]);
-    let mut r = Rng(2026);
-    let n = 1000;
-    let mut failed = Vec::new();
-    for i in 0..n {
-        let axis = [r.next() - 0.5, r.next() - 0.5, r.next() - 0.5];
-        let angle = r.next() * std::f64::consts::TAU;
-        let t = [
-            0.9 * (r.next() - 0.5),
-            0.9 * (r.next() - 0.5),
-            0.9 * (r.next() - 0.5),
-        ];
-        let rot = rotate(axis, angle);
-        let b = map(&unit, |p| {
-            let q = rot(p);
-            [q[0] + t[0], q[1] + t[1], q[2] + t[2]]
-        });
-        if let Err(e) = check_pair(&unit, &b) {
-            failed.push(format!("motion {i}: {e}"));
-        }
-    }
+/// `m` turned about a random axis by a random angle and moved by up to `spread / 2`
+/// along each axis.
+fn random_motion(m: &Mesh, r: &mut Rng, spread: f64) -> Mesh {
+    let axis = [r.next() - 0.5, r.next() - 0.5, r.next() - 0.5];
+    let rot = rotate(axis, r.next() * std::f64::consts::TAU);
+    let t = [0, 1, 2].map(|_| spread * (r.next() - 0.5));
+    map(m, |p| {
+        let q = rot(p);
+        [q[0] + t[0], q[1] + t[1], q[2] + t[2]]
+    })
+}
+
+/// Checks `n` random motions of `a` against `a` itself.
+fn check_motions(a: &Mesh, seed: u64, n: usize, spread: f64) {
+    let mut r = Rng(seed);
+    let failed: Vec<String> = (0..n)
+        .filter_map(|i| {
+            let b = random_motion(a, &mut r, spread);
+            check_pair(a, &b).err().map(|e| format!("motion {i}: {e}"))
+        })
+        .collect();
     assert!(
         failed.is_empty(),
         "{} of {n} failed: {:#?}",
         failed.len(),
         &failed[..failed.len().min(10)]
     );
+}
+
+#[test]
+fn random_rigid_motions_of_a_cube_pair() {
+    check_motions(&cube([-0.5; 3], [0.5; 3]), 2026, 1000, 0.9);
 }
 
 #[test]
@@ -218,28 +221,5 @@ fn near_coincident_copies() {
 
 #[test]
 fn random_motions_of_icospheres() {
-    let a = icosphere(1.0, [0.0; 3], 2);
-    let mut r = Rng(7);
-    let mut failed = Vec::new();
-    let n = 40;
-    for i in 0..n {
-        let rot = rotate(
-            [r.next() - 0.5, r.next() - 0.5, r.next() - 0.5],
-            r.next() * 6.3,
-        );
-        let t = [r.next() - 0.5, r.next() - 0.5, r.next() - 0.5];
-        let b = map(&a, |p| {
-            let q = rot(p);
-            [q[0] + t[0], q[1] + t[1], q[2] + t[2]]
-        });
-        if let Err(e) = check_pair(&a, &b) {
-            failed.push(format!("motion {i}: {e}"));
-        }
-    }
-    assert!(
-        failed.is_empty(),
-        "{} of {n} failed: {:#?}",
-        failed.len(),
-        &failed[..failed.len().min(10)]
-    );
+    check_motions(&icosphere(1.0, [0.0; 3], 2), 7, 40, 1.0);
 }
