@@ -140,6 +140,15 @@ pub enum Command {
     /// Union of a mesh with itself: resolve self-intersections and overlapping shells.
     #[command(after_help = cb::SELF_UNION_AFTER)]
     SelfUnion(cb::SelfUnionArgs),
+    /// The outer hull of a mesh (its outermost layer, or every layer), exactly.
+    #[command(after_help = cb::OUTER_HULL_AFTER)]
+    OuterHull(cb::OuterHullArgs),
+    /// Partition space into the cells a mesh's faces bound, with winding numbers.
+    #[command(after_help = cb::CELLS_AFTER)]
+    Cells(cb::CellsArgs),
+    /// Minkowski sum of a closed mesh with a polyline, exactly.
+    #[command(after_help = cb::MINKOWSKI_AFTER)]
+    Minkowski(cb::MinkowskiArgs),
     /// Print a shell completion script (generates completions/).
     #[command(hide = true)]
     Completions(CompletionsArgs),
@@ -241,8 +250,8 @@ Each kind writes flags (1 or 0) or signs under the attribute names of PyMesh's s
   inverted-tets       orientation (voxel: +1 positive volume, 0 flat, -1 inverted)
   delaunay            delaunay (voxel: +1 strictly locally Delaunay, 0 cospherical, -1 not:
                       a neighbour's opposite vertex is inside the circumsphere, or the tet is flat)
-  self-intersections  not available yet: needs the exact intersection detector of the boolean
-                      engine (issue 6)
+  self-intersections  is_self_intersecting (face: in some intersecting pair), intersecting_faces
+                      (face: 1-based index of its first pair in `self-intersections`' list, 0 none)
 Every decision is exact (orient3d, insphere, collinearity); no tolerance. Surface kinds look at
 the faces (a volume mesh's boundary surface). The report (--report) gives the counts, and
 percentages for delaunay; -v prints them on stderr. PLY and MSH keep the attributes; PLY stores

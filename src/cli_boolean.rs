@@ -154,3 +154,94 @@ pub struct SelfUnionArgs {
     #[command(flatten)]
     pub io: MeshIo,
 }
+
+pub const OUTER_HULL_AFTER: &str = "\
+The outer hull of a mesh (PyMesh's compute_outer_hull): the faces that separate the
+outside (the unbounded cell of the space the faces divide) from the rest, oriented
+outwards, after resolving every self-intersection exactly. For closed, outward-oriented
+shells it is the boundary of their union. Output attributes: flipped (1 where a face
+runs against its input face) and face_sources (its input face). With --all-layers, the
+hull is peeled again and again: layer k holds the faces between cells k - 1 and k faces
+deep (the fewest faces a path to the outside crosses), oriented outwards, written to
+OUT's name with _0, _1, ... before the extension, outermost first (PyMesh's
+outer_hull.py naming). Report: num_layers, num_cells, num_patches, num_components and
+the arrangement's counts (see resolve-self-intersection --help).
+
+Examples:
+  pymesh outer-hull soup.stl -o hull.ply
+  pymesh outer-hull nested.ply -o layer.ply --all-layers   # layer_0.ply, layer_1.ply, ...";
+
+/// Options of `outer-hull`.
+#[derive(Debug, Args)]
+pub struct OuterHullArgs {
+    /// Peel every layer, one output file each.
+    #[arg(long, short = 'R', alias = "recursive")]
+    pub all_layers: bool,
+    /// Engine name (PyMesh's `auto` and `igl` are this exact engine).
+    #[arg(long, value_parser = ["auto", "igl"], default_value = "auto")]
+    pub engine: String,
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}
+
+pub const CELLS_AFTER: &str = "\
+Resolves every self-intersection of a mesh exactly and partitions space into the cells
+its faces bound (PyMesh's partition_into_cells): two points are in one cell when a path
+joins them without crossing a face. Cell 0 is the unbounded one. The output is the
+resolved mesh with per-face attributes source_face (the input face), patches (faces
+joined by manifold edges share a patch), cells (the cell on the face's positive side,
+the one its normal points to) and winding_number (the winding number there). With
+--cell-meshes, each cell's boundary is also written, normals out of the cell, to OUT's
+name with _cell0, _cell1, ... before the extension (cell 0's boundary faces inwards into
+the solid). Report: num_cells, cell_winding_numbers (per cell), num_patches,
+num_components, num_open_patches (patches with a boundary edge, whose two sides are one
+cell) and the arrangement's counts.
+
+Examples:
+  pymesh cells two-balls.ply -o cells.ply --report -
+  pymesh cells overlap.stl -o cells.ply --cell-meshes   # cells_cell0.ply, cells_cell1.ply, ...";
+
+/// Options of `cells`.
+#[derive(Debug, Args)]
+pub struct CellsArgs {
+    /// Also write each cell's boundary as its own mesh.
+    #[arg(long)]
+    pub cell_meshes: bool,
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}
+
+pub const MINKOWSKI_AFTER: &str = "\
+The Minkowski sum of a closed triangle mesh with a polyline (PyMesh's minkowski_sum):
+the solid swept by the mesh as its origin moves along the path, computed exactly as the
+union of the mesh at the path's first point and the prisms its faces sweep along each
+segment (the translated copies are rounded to doubles, like any output). PATH is a .wire
+network or an .obj of `l` lines (edges that chain into one path or loop), an n×3 .dmat
+matrix (rows in order), or any mesh file without faces (its vertices in order). Output
+attributes: source_face (into the concatenated swept pieces). Report: num_path_points,
+num_prisms, num_thin_prisms_skipped (faces almost parallel to a segment whose sweep is
+thinner than rounding can resolve), flipped_input (an inside-out input is used flipped)
+and the arrangement's counts.
+
+Examples:
+  pymesh minkowski part.stl path.wire -o swept.stl
+  pymesh minkowski ball.ply path.dmat -o tube.ply --report -";
+
+/// Options of `minkowski`.
+#[derive(Debug, Args)]
+pub struct MinkowskiArgs {
+    /// The mesh (`-` = stdin).
+    #[arg(value_name = "MESH")]
+    pub input: PathBuf,
+    /// The path: .wire, .obj lines, .dmat, or a point set.
+    #[arg(value_name = "PATH")]
+    pub path: PathBuf,
+    /// Input format override (for the mesh).
+    #[command(flatten)]
+    pub format: InputFormat,
+    /// Output.
+    #[command(flatten)]
+    pub out: OutputArgs,
+}

@@ -3,9 +3,11 @@
 use std::time::Instant;
 
 use anyhow::{Result, bail};
+use pymesh_algo::highlight::Highlighted;
 use pymesh_algo::highlight::{Kind, highlight};
+use pymesh_core::{Attribute, Domain, Mesh};
 use pymesh_io::Data;
-use serde_json::{Value, json};
+use serde_json::{Map, Value, json};
 
 use crate::Status;
 use crate::cli::{Global, HighlightArgs, HighlightKind};
@@ -31,19 +33,17 @@ fn name(k: HighlightKind) -> &'static str {
 /// Reads, analyses, stores the flags as attributes, writes.
 pub fn run(g: &Global, a: HighlightArgs) -> Result<Status> {
     let start = Instant::now();
+    // None: self-intersections, from the boolean engine's detector.
     let kind = match a.kind {
-        HighlightKind::BoundaryEdges => Kind::BoundaryEdges,
-        HighlightKind::BoundaryVertices => Kind::BoundaryVertices,
-        HighlightKind::DegenerateFaces => Kind::DegenerateFaces,
-        HighlightKind::NonManifold => Kind::NonManifold,
-        HighlightKind::NonOrientedEdges => Kind::NonOrientedEdges,
-        HighlightKind::ZeroAreaFaces => Kind::ZeroAreaFaces,
-        HighlightKind::InvertedTets => Kind::InvertedTets,
-        HighlightKind::Delaunay => Kind::Delaunay,
-        HighlightKind::SelfIntersections => bail!(
-            "highlight self-intersections: not available yet: it needs the exact \
-             intersection detector of the boolean engine (issue 6), which is not built yet"
-        ),
+        HighlightKind::BoundaryEdges => Some(Kind::BoundaryEdges),
+        HighlightKind::BoundaryVertices => Some(Kind::BoundaryVertices),
+        HighlightKind::DegenerateFaces => Some(Kind::DegenerateFaces),
+        HighlightKind::NonManifold => Some(Kind::NonManifold),
+        HighlightKind::NonOrientedEdges => Some(Kind::NonOrientedEdges),
+        HighlightKind::ZeroAreaFaces => Some(Kind::ZeroAreaFaces),
+        HighlightKind::InvertedTets => Some(Kind::InvertedTets),
+        HighlightKind::Delaunay => Some(Kind::Delaunay),
+        HighlightKind::SelfIntersections => None,
     };
     let loaded = read_data(&a.input, a.format.input_format.as_deref())?;
     let mut mesh = match loaded.data {
@@ -70,8 +70,11 @@ pub fn run(g: &Global, a: HighlightArgs) -> Result<Status> {
         "--report - needs the mesh to go to a file (-o PATH)"
     );
     let read_time = start.elapsed().as_secs_f64();
-    let h =
-        highlight(&mesh, kind).map_err(|e| anyhow::anyhow!("highlight {}: {e}", name(a.kind)))?;
+    let h = match kind {
+        Some(kind) => highlight(&mesh, kind)
+            .map_err(|e| anyhow::anyhow!("highlight {}: {e}", name(a.kind)))?,
+        None => self_intersections(&mesh)?,
+    };
     let written: Vec<&str> = h.attributes.iter().map(|(n, _)| *n).collect();
     for (n, attr) in h.attributes {
         mesh.attributes.insert(n.to_string(), attr);
@@ -111,4 +114,43 @@ pub fn run(g: &Global, a: HighlightArgs) -> Result<Status> {
         write_report(path, report, a.out.pretty)?;
     }
     Ok(Status::Success)
+}
+
+/// PyMesh's highlight_self_intersection.py: `is_self_intersecting` (1 for a face in
+/// some intersecting pair) and `intersecting_faces` (the 1-based index of the first
+/// pair the face is in, 0 for none), from the exact detector of the boolean engine.
+fn self_intersections(mesh: &Mesh) -> Result<Highlighted> {
+    let d = pymesh_boolean::detect_self_intersection(mesh)
+        .map_err(|e| anyhow::anyhow!("highlight self-intersections: {e}"))?;
+    let nf = mesh.num_faces();
+    let mut flag = vec![0.0; nf];
+    let mut first = vec![0.0; nf];
+    for (k, pair) in d.pairs.iter().enumerate() {
+        for &f in pair {
+            flag[f as usize] = 1.0;
+            if first[f as usize] == 0.0 {
+                first[f as usize] = (k + 1) as f64;
+            }
+        }
+    }
+    let faces = flag.iter().filter(|&&x| x == 1.0).count();
+    let attr = |values| Attribute {
+        domain: Domain::Face,
+        width: 1,
+        values,
+    };
+    let mut counts = Map::new();
+    counts.insert("num_self_intersections".into(), json!(d.pairs.len()));
+    counts.insert("num_self_intersecting_faces".into(), json!(faces));
+    counts.insert(
+        "num_coplanar_intersecting_faces".into(),
+        json!(d.num_coplanar_faces()),
+    );
+    Ok(Highlighted {
+        attributes: vec![
+            ("is_self_intersecting", attr(flag)),
+            ("intersecting_faces", attr(first)),
+        ],
+        counts,
+    })
 }

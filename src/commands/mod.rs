@@ -9,6 +9,7 @@ mod generate;
 mod generated;
 mod highlight;
 mod info;
+mod solid;
 
 use anyhow::{Context, Result};
 
@@ -42,6 +43,9 @@ pub fn run(cli: Cli) -> Result<Status> {
         Command::Boolean(args) => boolean::boolean(g, args),
         Command::Csg(args) => boolean::csg_tree(g, args),
         Command::SelfUnion(args) => boolean::self_union(g, args),
+        Command::OuterHull(args) => solid::outer_hull(g, args),
+        Command::Cells(args) => solid::cells(g, args),
+        Command::Minkowski(args) => solid::minkowski(g, args),
         Command::Submesh(args) => cleanup::submesh(g, args),
         Command::TetBoundary(args) => cleanup::tet_boundary(g, args),
         Command::Transform(args) => cleanup::transform(g, args),

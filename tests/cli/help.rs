@@ -40,6 +40,9 @@ const COMMANDS: &[&[&str]] = &[
     &["boolean"],
     &["csg"],
     &["self-union"],
+    &["outer-hull"],
+    &["cells"],
+    &["minkowski"],
     &["completions"],
     &["man"],
 ];

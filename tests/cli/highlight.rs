@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use pymesh_core::Mesh;
 use serde_json::Value;
 
-use crate::common::{corpus, ok, pymesh, read, s, tmp};
+use crate::common::{corpus, ok, pymesh, read, report, s, tmp};
 
 /// Writes `mesh` as ASCII PLY with the library.
 fn write(dir: &Path, name: &str, mesh: &Mesh) -> PathBuf {
@@ -282,23 +282,43 @@ fn kinds_that_need_tets_say_so() {
 }
 
 #[test]
-fn self_intersections_are_not_built_yet() {
+fn self_intersections_flag_the_intersecting_faces() {
     let d = tmp();
-    let c = write(d.path(), "cube.ply", &surface(&CUBE_V, &CUBE_F));
+    // A unit cube and a copy shifted by (0.5, 0.5, 0.5): the copy's three faces at
+    // x, y, z = 0.5 (two triangles each) cross the cube, as do the cube's three faces
+    // at 1; the far faces of both stay clear.
+    let mut v = CUBE_V.to_vec();
+    v.extend(CUBE_V.iter().map(|x| x + 0.5));
+    let mut f = CUBE_F.to_vec();
+    f.extend(CUBE_F.iter().map(|i| i + 8));
+    let c = write(d.path(), "two.ply", &surface(&v, &f));
     let o = d.path().join("o.ply");
-    let out = pymesh()
-        .args(["highlight", "self-intersections", s(&c), "-o", s(&o)])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8(out.stderr).unwrap();
-    assert_eq!(err.lines().count(), 1);
-    assert!(
-        err.starts_with("pymesh: error: highlight self-intersections:"),
-        "{err}"
-    );
-    assert!(err.contains("boolean engine (issue 6)"), "{err}");
-    assert!(!o.exists());
+    let r = report(&["highlight", "self-intersections", s(&c), "-o", s(&o)]);
+    let pairs = r["num_self_intersections"].as_u64().unwrap();
+    assert!(pairs > 0);
+    assert_eq!(r["num_self_intersecting_faces"], 12);
+    assert_eq!(r["num_coplanar_intersecting_faces"], 0);
+    let m = read(&o);
+    let flag = &m.attribute("face_is_self_intersecting").unwrap().values;
+    let first = &m.attribute("face_intersecting_faces").unwrap().values;
+    for (i, (&x, &p)) in flag.iter().zip(first).enumerate() {
+        // The crossing faces: the cube's at x, y or z = 1, the copy's at 0.5.
+        let face = &f[3 * i..3 * i + 3];
+        let on = |k: usize, val: f64| face.iter().all(|&j| v[3 * j as usize + k] == val);
+        let crossing = if i < 12 {
+            (0..3).any(|k| on(k, 1.0))
+        } else {
+            (0..3).any(|k| on(k, 0.5))
+        };
+        assert_eq!(x, if crossing { 1.0 } else { 0.0 }, "face {i}");
+        assert_eq!(p > 0.0, crossing);
+        assert!(p <= pairs as f64);
+    }
+    // A clean cube: nothing flagged.
+    let c = write(d.path(), "cube.ply", &surface(&CUBE_V, &CUBE_F));
+    let r = report(&["highlight", "self-intersections", s(&c), "-o", s(&o)]);
+    assert_eq!(r["num_self_intersections"], 0);
+    assert_eq!(r["num_self_intersecting_faces"], 0);
 }
 
 /// A highlight kind, a corpus file and the report counts MANIFEST.tsv implies.

@@ -14,3 +14,4 @@ mod info;
 mod pipelines;
 mod quality;
 mod roundtrip;
+mod solid;

@@ -27,6 +27,11 @@ pub struct Labels {
     front: Vec<i32>,
     back: Vec<i32>,
     num_operands: usize,
+    /// Per group: its patch (patches numbered by their first group) and whether the
+    /// group is oriented against the patch's first group.
+    pub patch: Vec<u32>,
+    pub flip: Vec<bool>,
+    pub num_patches: usize,
 }
 
 /// Fixed, irregular ray directions (tried in turn when a ray is degenerate).
@@ -333,12 +338,16 @@ pub fn label(
                 *b = f + j;
             }
         });
+    let patch = root.iter().map(|&r| rank[r as usize]).collect();
     Ok(Labels {
         start,
         members,
         front,
         back,
         num_operands: k,
+        patch,
+        flip,
+        num_patches: roots.len(),
     })
 }
 
