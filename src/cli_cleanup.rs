@@ -439,9 +439,10 @@ PyMesh's fix_mesh.py, step by step: target length L = bbox diagonal x 1e-2 / 5e-
 (--detail low / normal / high); remove degenerated triangles; split edges longer than L; up to
 10 rounds of collapsing edges <= 1e-6 and <= L (features kept) and splitting triangles above
 150 degrees; resolve self-intersections (exact, only when there are some); remove duplicated
-faces; split triangles above 179 degrees; remove isolated vertices. The report lists every
-step with the counts after it, and the output's self_intersect / num_self_intersections. Not
-run yet: keeping the outer hull (fix_mesh.py step 7); the report names it under `skipped`.
+faces; keep the outer hull (see outer-hull --help; a mesh with boundary edges is kept as it
+is, having no inside of its own); remove duplicated faces; split triangles above 179
+degrees; remove isolated vertices. The report lists every step with the counts after it, and
+the output's self_intersect / num_self_intersections.
 
 Examples:
   pymesh fix scan.obj -o fixed.ply

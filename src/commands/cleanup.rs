@@ -622,8 +622,19 @@ pub fn fix(g: &Global, a: FixArgs) -> Result<Status> {
                 pymesh_boolean::resolve_self_intersection(m).map_err(|e| e.to_string())?;
             Ok((out, info.num_intersecting_pairs))
         };
+        // Step 7: the outer hull of a closed mesh (an open one bounds no cell of its
+        // own, so its outer hull would be empty: it is kept as it is).
+        let hull = |m: &Mesh| -> std::result::Result<Mesh, String> {
+            if !pymesh_core::topology::surface_checks(m).closed {
+                return Ok(m.clone());
+            }
+            let (mut layers, _) =
+                pymesh_boolean::compute_outer_hull(m, false).map_err(|e| e.to_string())?;
+            Ok(layers.pop().unwrap_or_else(|| Mesh::empty(3)))
+        };
         let hooks = cleanup::FixHooks {
             resolve_self_intersection: Some(&resolve),
+            compute_outer_hull: Some(&hull),
         };
         let (mesh, i) = cleanup::fix_mesh_with(m, detail, &hooks)?;
         let steps: Vec<Value> = i

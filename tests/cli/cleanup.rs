@@ -547,8 +547,15 @@ fn fix_keeps_closed_manifolds_and_their_genus() {
             0,
             "{name}"
         );
-        // Step 5 ran (and found nothing to resolve); the outer hull is not built yet.
-        assert_eq!(r["skipped"].as_array().unwrap().len(), 1);
+        // Step 5 ran (and found nothing to resolve), step 7 too: nothing skipped.
+        assert_eq!(r["skipped"].as_array().unwrap().len(), 0);
+        assert!(
+            r["steps"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .any(|s| s["step"] == "compute_outer_hull")
+        );
         assert_eq!(r["num_self_intersections"], 0, "{name}");
         assert!(
             r["steps"]
@@ -632,4 +639,58 @@ fn outputs_are_identical_for_any_thread_count() {
             "{args:?} differs between -j 1, 2, 3"
         );
     }
+}
+
+#[test]
+fn fix_keeps_the_outer_hull_only() {
+    // fix_mesh.py step 7: an inner shell goes, overlapping shells become their union.
+    let d = tmp();
+    let outer = d.path().join("outer.ply");
+    let inner = d.path().join("inner.ply");
+    let side = d.path().join("side.ply");
+    ok(&[
+        "generate",
+        "icosphere",
+        "--radius",
+        "2",
+        "--refinement-order",
+        "2",
+        "-o",
+        s(&outer),
+    ]);
+    ok(&[
+        "generate",
+        "icosphere",
+        "--radius",
+        "1",
+        "--refinement-order",
+        "2",
+        "-o",
+        s(&inner),
+    ]);
+    ok(&[
+        "generate",
+        "icosphere",
+        "--radius",
+        "1",
+        "--center",
+        "2",
+        "0",
+        "0",
+        "--refinement-order",
+        "2",
+        "-o",
+        s(&side),
+    ]);
+    let all = d.path().join("all.ply");
+    ok(&["merge", s(&outer), s(&inner), s(&side), "-o", s(&all)]);
+    let o = d.path().join("fixed.ply");
+    let r = report(&["fix", s(&all), "-o", s(&o), "--detail", "low"]);
+    assert_eq!(r["skipped"].as_array().unwrap().len(), 0);
+    assert_eq!(r["num_self_intersections"], 0);
+    let parts = report(&["separate", s(&o), "-o", s(&d.path().join("part.ply"))]);
+    assert_eq!(parts["num_components"], 1, "the inner shell is gone");
+    let c = pymesh_core::topology::surface_checks(&read(&o));
+    assert!(c.closed && c.edge_manifold && c.vertex_manifold && c.oriented);
+    assert_eq!(c.euler_characteristic, 2);
 }

@@ -10,7 +10,8 @@
 //! 5. resolve self-intersections: through [`FixHooks::resolve_self_intersection`]
 //!    (the arrangement engine lives in `pymesh-boolean`, which the caller passes in),
 //!    run when it finds intersecting faces; skipped (and listed) without the hook;
-//! 7. keep the outer hull: not built yet (listed as skipped);
+//! 7. keep the outer hull: through [`FixHooks::compute_outer_hull`] (also the
+//!    arrangement engine's), skipped (and listed) without the hook;
 //! 6. and 8. remove duplicated faces;
 //! 9. remove obtuse triangles above 179° (5 iterations);
 //! 10. remove isolated vertices.
@@ -78,6 +79,9 @@ pub struct FixHooks<'a> {
     #[allow(clippy::type_complexity)]
     pub resolve_self_intersection:
         Option<&'a (dyn Fn(&Mesh) -> Result<(Mesh, usize), String> + Sync)>,
+    /// The outer hull of a mesh, consistently oriented outwards.
+    #[allow(clippy::type_complexity)]
+    pub compute_outer_hull: Option<&'a (dyn Fn(&Mesh) -> Result<Mesh, String> + Sync)>,
 }
 
 /// Runs the pipeline of the module doc on a triangle mesh, without step 5.
@@ -116,7 +120,7 @@ pub fn fix_mesh_with(
     let mut info = FixInfo {
         target_length: target,
         steps: Vec::new(),
-        skipped: vec![("compute_outer_hull", "the outer hull is not built yet")],
+        skipped: Vec::new(),
     };
     let mut m = mesh.clone();
     let step = |info: &mut FixInfo, name, round, m: &Mesh, counts| {
@@ -216,6 +220,20 @@ pub fn fix_mesh_with(
     let (next, _) = super::remove_duplicated_faces(&m, false);
     m = next;
     step(&mut info, "remove_duplicated_faces", 0, &m, vec![]);
+    match hooks.compute_outer_hull {
+        Some(hull) => {
+            m = hull(&m).map_err(AlgoError::InvalidMesh)?;
+            m.attributes.clear();
+            step(&mut info, "compute_outer_hull", 0, &m, vec![]);
+            let (next, _) = super::remove_duplicated_faces(&m, false);
+            m = next;
+            step(&mut info, "remove_duplicated_faces", 0, &m, vec![]);
+        }
+        None => info.skipped.push((
+            "compute_outer_hull",
+            "needs the arrangement engine (pymesh-boolean): run by the CLI",
+        )),
+    }
     let (next, o) = super::remove_obtuse_triangles(&m, 179.0, 5)?;
     m = next;
     step(
