@@ -1630,6 +1630,92 @@ register(Workload(
 ))
 
 
+# --- solid/outer-hull-r6, solid/cells-r6 --------------------------------------------------------
+SOLID_ORDER = 6
+
+
+def _prep_solid(kind):
+    def prep():
+        import numpy as np
+        pa, pb = icosphere_file(SOLID_ORDER), icosphere_file(SOLID_ORDER, BOOL_OFFSET)
+        VA, FA = load_tri(pa)
+        VB, FB = load_tri(pb)
+        # One self-intersecting soup: both spheres in one mesh.
+        V = np.vstack([VA, VB])
+        F = np.vstack([FA, FB + len(VA)])
+        path = workdir("solid_soup_r%d.ply" % SOLID_ORDER)
+        if not os.path.exists(path):
+            _write_tri_ply(path, V, F)
+        return {"size": size_text(len(F), os.path.getsize(path), len(V)), "path": path, "V": V, "F": F,
+                "elems": len(F), "out": workdir("solid_%s_r%d.ply" % (kind, SOLID_ORDER)),
+                "input_bytes": mesh_bytes_of((V, F)), "bytes": os.path.getsize(path)}
+    return prep
+
+
+def _igl_outer_hull(p):
+    import igl.copyleft.cgal
+    return igl.copyleft.cgal.outer_hull(p["V"], p["F"])[1]
+
+
+def _igl_cells(p):
+    # PyMesh's partition_into_cells: resolve the intersections, then extract the cells.
+    import igl.copyleft.cgal
+    r = igl.copyleft.cgal.remesh_self_intersections(p["V"], p["F"])
+    return igl.copyleft.cgal.extract_cells(r[0], r[1])[0]
+
+
+def _union_volume(p):
+    """The union's volume by manifold3d (None when it is missing or fails)."""
+    try:
+        VA, FA = load_tri(icosphere_file(SOLID_ORDER))
+        VB, FB = load_tri(icosphere_file(SOLID_ORDER, BOOL_OFFSET))
+        V, F = _manifold_arrays(_manifold(VA, FA) + _manifold(VB, FB))
+    except Exception:
+        return None
+    return tri_volume(V, F)
+
+
+def _verify_cells(p):
+    import json as _json
+    rep = p.get("report")
+    if not rep or not os.path.exists(rep):
+        return "no report"
+    with open(rep) as fh:
+        r = _json.load(fh)
+    w = sorted(r["cell_winding_numbers"])
+    p.setdefault("info", []).append("pymesh: %d cells, winding numbers %s" % (r["num_cells"], w))
+    return None if w == [0, 1, 1, 2] else "expected 4 cells with winding numbers 0, 1, 1, 2"
+
+
+register(Workload(
+    name="solid/outer-hull-r%d" % SOLID_ORDER,
+    prepare=_prep_solid("hull"),
+    pymesh=lambda p: ["outer-hull", p["path"], "-o", p["out"]],
+    peers={"libigl": _igl_outer_hull},
+    elem_rate="tri",
+    mem_target=MEMORY_TARGET_BOOLEAN,
+    note="outer hull of a self-intersecting soup: two unit icospheres of order %d (at 0 and "
+         "(0.3, 0.2, 0.1)) in one mesh. pymesh: outer-hull FILE (read, arrangement, cells, write); "
+         "libigl: copyleft.cgal.outer_hull (in memory). The volume is checked against manifold3d's "
+         "union (1e-6)" % SOLID_ORDER,
+    verify=_verify_solid(_union_volume, "the union (manifold3d)", tol=1e-6),
+))
+
+register(Workload(
+    name="solid/cells-r%d" % SOLID_ORDER,
+    prepare=_prep_solid("cells"),
+    pymesh=lambda p: ["cells", p["path"], "-o", p["out"], "--report", p.setdefault(
+        "report", workdir("solid_cells_r%d.json" % SOLID_ORDER))],
+    peers={"libigl": _igl_cells},
+    elem_rate="tri",
+    mem_target=MEMORY_TARGET_BOOLEAN,
+    note="partition_into_cells of the same soup: 4 cells, winding numbers 0, 1, 1, 2. pymesh: "
+         "cells FILE (read, arrangement, cells, write the resolved mesh with its attributes); "
+         "libigl: copyleft.cgal.remesh_self_intersections + extract_cells (in memory)",
+    verify=_verify_cells,
+))
+
+
 # --- selfintersect/detect-icosphere-r8 ------------------------------------------------------------
 def _prep_detect():
     path = icosphere_file(8)
