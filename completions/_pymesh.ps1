@@ -975,6 +975,8 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
         }
         'pymesh;boolean' {
             [CompletionResult]::new('--op', '--op', [CompletionResultType]::ParameterName, 'The operation')
+            [CompletionResult]::new('--engine', '--engine', [CompletionResultType]::ParameterName, 'Engine (PyMesh''s names; all 3D ones are the exact arrangement engine)')
+            [CompletionResult]::new('--fill-rule', '--fill-rule', [CompletionResultType]::ParameterName, '2D: which winding numbers are inside each operand')
             [CompletionResult]::new('--input-format', '--input-format', [CompletionResultType]::ParameterName, 'Input format (default: from the extension; for stdin, sniffed from the content)')
             [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
             [CompletionResult]::new('--output', '--output', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
@@ -994,8 +996,8 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Print less (no warnings, no progress, no check summary)')
             [CompletionResult]::new('-v', '-v', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
             [CompletionResult]::new('--verbose', '--verbose', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
-            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help')
-            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
             [CompletionResult]::new('-V', '-V ', [CompletionResultType]::ParameterName, 'Print version')
             [CompletionResult]::new('--version', '--version', [CompletionResultType]::ParameterName, 'Print version')
             break

@@ -409,7 +409,7 @@ _pymesh() {
             return 0
             ;;
         pymesh__subcmd__boolean)
-            opts="-o -f -q -v -j -h -V --op --input-format --output --format --ascii --float --quantization --msh-version --report --pretty --timings --maps --quiet --verbose --threads --help --version"
+            opts="-o -f -q -v -j -h -V --op --engine --fill-rule --input-format --output --format --ascii --float --quantization --msh-version --report --pretty --timings --maps --quiet --verbose --threads --help --version"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -417,6 +417,14 @@ _pymesh() {
             case "${prev}" in
                 --op)
                     COMPREPLY=($(compgen -W "union intersection difference symmetric-difference" -- "${cur}"))
+                    return 0
+                    ;;
+                --engine)
+                    COMPREPLY=($(compgen -W "auto igl cgal corefinement cork carve quick-csg bsp clipper" -- "${cur}"))
+                    return 0
+                    ;;
+                --fill-rule)
+                    COMPREPLY=($(compgen -W "auto even-odd non-zero positive negative" -- "${cur}"))
                     return 0
                     ;;
                 --input-format)

@@ -931,6 +931,8 @@ set edit:completion:arg-completer[pymesh] = {|@words|
         }
         &'pymesh;boolean'= {
             cand --op 'The operation'
+            cand --engine 'Engine (PyMesh''s names; all 3D ones are the exact arrangement engine)'
+            cand --fill-rule '2D: which winding numbers are inside each operand'
             cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
             cand -o 'Output file, `-` for stdout. Written atomically'
             cand --output 'Output file, `-` for stdout. Written atomically'
@@ -950,8 +952,8 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand --quiet 'Print less (no warnings, no progress, no check summary)'
             cand -v 'Print more about what is done (repeatable)'
             cand --verbose 'Print more about what is done (repeatable)'
-            cand -h 'Print help'
-            cand --help 'Print help'
+            cand -h 'Print help (see more with ''--help'')'
+            cand --help 'Print help (see more with ''--help'')'
             cand -V 'Print version'
             cand --version 'Print version'
         }

@@ -677,6 +677,20 @@ complete -c pymesh -n "__fish_pymesh_using_subcommand boolean" -l op -d 'The ope
 intersection\t''
 difference\t''
 symmetric-difference\t''"
+complete -c pymesh -n "__fish_pymesh_using_subcommand boolean" -l engine -d 'Engine (PyMesh\'s names; all 3D ones are the exact arrangement engine)' -r -f -a "auto\t'2D for flat inputs (dim 2, or every z = 0), else 3D'
+igl\t''
+cgal\t''
+corefinement\t''
+cork\t''
+carve\t''
+quick-csg\t''
+bsp\t''
+clipper\t'The 2D engine (flat inputs)'"
+complete -c pymesh -n "__fish_pymesh_using_subcommand boolean" -l fill-rule -d '2D: which winding numbers are inside each operand' -r -f -a "auto\t'Non-zero for meshes (their faces), even-odd for loops of .poly/.wire inputs'
+even-odd\t''
+non-zero\t''
+positive\t''
+negative\t''"
 complete -c pymesh -n "__fish_pymesh_using_subcommand boolean" -l input-format -d 'Input format (default: from the extension; for stdin, sniffed from the content)' -r
 complete -c pymesh -n "__fish_pymesh_using_subcommand boolean" -s o -l output -d 'Output file, `-` for stdout. Written atomically' -r -F
 complete -c pymesh -n "__fish_pymesh_using_subcommand boolean" -s f -l format -d 'Output format (default: from the output extension; required for stdout)' -r
@@ -692,7 +706,7 @@ complete -c pymesh -n "__fish_pymesh_using_subcommand boolean" -l timings -d 'Ad
 complete -c pymesh -n "__fish_pymesh_using_subcommand boolean" -l maps -d 'Also put source and source_face (one entry per face) in the report'
 complete -c pymesh -n "__fish_pymesh_using_subcommand boolean" -s q -l quiet -d 'Print less (no warnings, no progress, no check summary)'
 complete -c pymesh -n "__fish_pymesh_using_subcommand boolean" -s v -l verbose -d 'Print more about what is done (repeatable)'
-complete -c pymesh -n "__fish_pymesh_using_subcommand boolean" -s h -l help -d 'Print help'
+complete -c pymesh -n "__fish_pymesh_using_subcommand boolean" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c pymesh -n "__fish_pymesh_using_subcommand boolean" -s V -l version -d 'Print version'
 complete -c pymesh -n "__fish_pymesh_using_subcommand csg" -l input-format -d 'Input format (default: from the extension; for stdin, sniffed from the content)' -r
 complete -c pymesh -n "__fish_pymesh_using_subcommand csg" -s o -l output -d 'Output file, `-` for stdout. Written atomically' -r -F

@@ -82,9 +82,48 @@ num_intersecting_pairs, num_new_vertices, num_degenerate_faces_removed,
 num_rounding_collapses and num_rounding_intersections_left (see
 resolve-self-intersection --help).
 
+2D inputs (dim 2, or every z exactly 0; or --engine clipper) go to the exact 2D engine,
+PyMesh's \"clipper\": each face of a mesh, and each loop of a .poly's segments or a .wire's
+edges, is a closed path; a point is inside an operand when its winding number passes
+--fill-rule (non-zero, even-odd, positive, negative; auto = non-zero for meshes, even-odd for
+loops). Crossings are exact and rounded only in the output. The output is the result's
+constrained Delaunay triangulation as a 2D mesh, or, to a .wire file, its contours (outer
+boundaries counter-clockwise, holes clockwise). Report: engine, area, num_contours,
+num_holes, num_intersecting_pairs, num_new_vertices.
+
 Examples:
   pymesh boolean a.obj b.obj --op difference -o a-minus-b.ply
-  pymesh boolean ball.stl box.stl --op intersection -o lens.stl --report -";
+  pymesh boolean ball.stl box.stl --op intersection -o lens.stl --report -
+  pymesh boolean shape.poly cut.poly --op difference -o rest.ply --fill-rule even-odd";
+
+/// Boolean engines: PyMesh's names are accepted; every 3D name is the exact
+/// arrangement engine, `clipper` the exact 2D one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum EngineArg {
+    /// 2D for flat inputs (dim 2, or every z = 0), else 3D.
+    Auto,
+    Igl,
+    Cgal,
+    Corefinement,
+    Cork,
+    Carve,
+    #[value(alias = "quick-csg")]
+    QuickCsg,
+    Bsp,
+    /// The 2D engine (flat inputs).
+    Clipper,
+}
+
+/// 2D fill rules (Clipper's).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FillRuleArg {
+    /// Non-zero for meshes (their faces), even-odd for loops of .poly/.wire inputs.
+    Auto,
+    EvenOdd,
+    NonZero,
+    Positive,
+    Negative,
+}
 
 /// Options of `boolean`.
 #[derive(Debug, Args)]
@@ -98,6 +137,12 @@ pub struct BooleanArgs {
     /// The operation.
     #[arg(long, value_enum)]
     pub op: OpArg,
+    /// Engine (PyMesh's names; all 3D ones are the exact arrangement engine).
+    #[arg(long, value_enum, default_value = "auto")]
+    pub engine: EngineArg,
+    /// 2D: which winding numbers are inside each operand.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub fill_rule: FillRuleArg,
     /// Input format override (for both operands).
     #[command(flatten)]
     pub format: InputFormat,

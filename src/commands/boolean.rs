@@ -17,7 +17,7 @@ use crate::Status;
 use crate::cli::{Global, OutputArgs};
 use crate::cli_boolean::*;
 use crate::commands::cleanup::{Outcome, counts, fit_and_write, plan_for, read_mesh, run_op};
-use crate::io_plan::OutputPlan;
+use crate::io_plan::{LoadedData, OutputPlan, kind_name, read_data};
 use crate::report::{envelope, output_entry, read_entry, to_text, write_report};
 
 /// The meshstat self-intersection keys of a mesh (`info --self-intersection`); `null`s
@@ -176,6 +176,19 @@ pub fn self_union(g: &Global, a: SelfUnionArgs) -> Result<Status> {
     })
 }
 
+/// The mesh of a loaded file, or why it is not one.
+fn into_mesh(mut loaded: LoadedData) -> Result<(Mesh, LoadedData)> {
+    match std::mem::replace(&mut loaded.data, Data::Mesh(Mesh::empty(3))) {
+        Data::Mesh(m) => Ok((m, loaded)),
+        _ => bail!(
+            "{}: a {} file holds a {}, not a mesh",
+            loaded.path,
+            loaded.format,
+            kind_name(loaded.format.kind())
+        ),
+    }
+}
+
 /// `pymesh boolean A B --op OP -o OUT`.
 pub fn boolean(g: &Global, a: BooleanArgs) -> Result<Status> {
     anyhow::ensure!(
@@ -189,8 +202,13 @@ pub fn boolean(g: &Global, a: BooleanArgs) -> Result<Status> {
         OpArg::SymmetricDifference => BooleanOp::SymmetricDifference,
     };
     let start = Instant::now();
-    let (ma, la) = read_mesh(&a.a, &a.format)?;
-    let (mb, lb) = read_mesh(&a.b, &a.format)?;
+    let da = read_data(&a.a, a.format.input_format.as_deref())?;
+    let db = read_data(&a.b, a.format.input_format.as_deref())?;
+    if crate::commands::planar::wants_2d(a.engine, &da.data, &db.data) {
+        return crate::commands::planar::boolean_2d(g, &a, op, da, db, start);
+    }
+    let (ma, la) = into_mesh(da)?;
+    let (mb, lb) = into_mesh(db)?;
     let plan = plan_for(&a.out, la.format)?;
     let read_time = start.elapsed().as_secs_f64();
     let (mut mesh, i) =

@@ -9,6 +9,7 @@ mod generate;
 mod generated;
 mod highlight;
 mod info;
+mod planar;
 mod solid;
 
 use anyhow::{Context, Result};

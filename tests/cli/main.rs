@@ -12,6 +12,7 @@ mod help;
 mod highlight;
 mod info;
 mod pipelines;
+mod planar;
 mod quality;
 mod roundtrip;
 mod solid;

@@ -16,6 +16,7 @@ pub mod detect;
 pub mod minkowski;
 pub mod outer_hull;
 pub mod pair;
+pub mod planar;
 pub mod prepare;
 pub mod resolve;
 pub mod round;
