@@ -1716,6 +1716,87 @@ register(Workload(
 ))
 
 
+# --- planar/union-2x100k ------------------------------------------------------------------------
+PLANAR_N = 100_000
+
+
+def _wavy(n, cx, cy, waves, amp, phase):
+    import numpy as np
+    t = np.linspace(0.0, 2.0 * np.pi, n, endpoint=False)
+    r = 1.0 + amp * np.sin(waves * t + phase)
+    return np.column_stack([cx + r * np.cos(t), cy + r * np.sin(t)])
+
+
+def _write_loop_wire(path, P):
+    n = len(P)
+    with open(path, "w") as fh:
+        fh.write("".join("v %r %r\n" % (float(x), float(y)) for x, y in P))
+        fh.write("".join("l %d %d\n" % (i + 1, (i + 1) % n + 1) for i in range(n)))
+
+
+def _prep_planar():
+    A = _wavy(PLANAR_N, 0.0, 0.0, 397, 0.02, 0.0)
+    B = _wavy(PLANAR_N, 0.5, 0.1, 613, 0.03, 0.7)
+    pa, pb = workdir("planar_a_100k.wire"), workdir("planar_b_100k.wire")
+    for path, P in ((pa, A), (pb, B)):
+        if not os.path.exists(path):
+            _write_loop_wire(path, P)
+    m = 2.0 ** 50 / 2.0
+    ints = [[(int(round(x * m)), int(round(y * m))) for x, y in P] for P in (A, B)]
+    return {"size": "2×100k-vertex polygons", "A": pa, "B": pb, "PA": A, "PB": B, "IA": ints[0],
+            "IB": ints[1], "scale": m, "out": workdir("planar_union.wire"),
+            "bytes": os.path.getsize(pa) + os.path.getsize(pb)}
+
+
+def _pyclipper_union(p):
+    import pyclipper as pc
+    c = pc.Pyclipper()
+    c.AddPath(p["IA"], pc.PT_SUBJECT, True)
+    c.AddPath(p["IB"], pc.PT_CLIP, True)
+    sol = c.Execute(pc.CT_UNION, pc.PFT_NONZERO, pc.PFT_NONZERO)
+    p["pyclipper_area"] = sum(pc.Area(s) for s in sol) / p["scale"] ** 2
+    return sol
+
+
+def _shapely_union(p):
+    import shapely
+    return shapely.union(shapely.Polygon(p["PA"]), shapely.Polygon(p["PB"]))
+
+
+def _verify_planar(p):
+    rep = p.get("report")
+    if not rep or not os.path.exists(rep):
+        return "no report"
+    with open(rep) as fh:
+        r = json.load(fh)
+    ref = p.get("pyclipper_area")
+    if ref is None:
+        try:
+            _pyclipper_union(p)
+            ref = p["pyclipper_area"]
+        except Exception:
+            return None
+    rel = abs(r["area"] - ref) / ref
+    p.setdefault("info", []).append("pymesh area %.15g, pyclipper %.15g (rel %.1e), %d contours"
+                                    % (r["area"], ref, rel, r["num_contours"]))
+    return None if rel <= 1e-12 else "area differs from pyclipper's by %.1e relative" % rel
+
+
+register(Workload(
+    name="planar/union-2x100k",
+    prepare=_prep_planar,
+    pymesh=lambda p: ["boolean", p["A"], p["B"], "--op", "union", "--fill-rule", "non-zero", "-o", p["out"],
+                      "--report", p.setdefault("report", workdir("planar_union.json"))],
+    peers={"pyclipper": _pyclipper_union, "shapely": _shapely_union},
+    note="union of two wavy closed 100k-vertex polygons (r = 1 + 0.02 sin 397t at 0, r = 1 + 0.03 "
+         "sin(613t + 0.7) at (0.5, 0.1)). pymesh: boolean A.wire B.wire -o U.wire (read two text "
+         "files, exact 2D engine, write the contours); pyclipper: AddPath ×2 + Execute(CT_UNION, "
+         "non-zero) on integer coordinates at 2^49 (in memory); shapely: union of two Polygons "
+         "(in memory). Area checked against pyclipper's (1e-12)",
+    verify=_verify_planar,
+))
+
+
 # --- selfintersect/detect-icosphere-r8 ------------------------------------------------------------
 def _prep_detect():
     path = icosphere_file(8)
