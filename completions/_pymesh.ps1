@@ -62,6 +62,7 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('self-union', 'self-union', [CompletionResultType]::ParameterValue, 'Union of a mesh with itself: resolve self-intersections and overlapping shells')
             [CompletionResult]::new('outer-hull', 'outer-hull', [CompletionResultType]::ParameterValue, 'The outer hull of a mesh (its outermost layer, or every layer), exactly')
             [CompletionResult]::new('cells', 'cells', [CompletionResultType]::ParameterValue, 'Partition space into the cells a mesh''s faces bound, with winding numbers')
+            [CompletionResult]::new('offset', 'offset', [CompletionResultType]::ParameterValue, 'Offset a 2D region by a distance (round joins), through the exact 2D engine')
             [CompletionResult]::new('minkowski', 'minkowski', [CompletionResultType]::ParameterValue, 'Minkowski sum of a closed mesh with a polyline, exactly')
             [CompletionResult]::new('completions', 'completions', [CompletionResultType]::ParameterValue, 'Print a shell completion script (generates completions/)')
             [CompletionResult]::new('man', 'man', [CompletionResultType]::ParameterValue, 'Write man pages into a directory (generates man/)')
@@ -1110,6 +1111,35 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('--version', '--version', [CompletionResultType]::ParameterName, 'Print version')
             break
         }
+        'pymesh;offset' {
+            [CompletionResult]::new('-d', '-d', [CompletionResultType]::ParameterName, 'How far to move the boundary (negative: inwards)')
+            [CompletionResult]::new('--distance', '--distance', [CompletionResultType]::ParameterName, 'How far to move the boundary (negative: inwards)')
+            [CompletionResult]::new('--arc-tolerance', '--arc-tolerance', [CompletionResultType]::ParameterName, 'Largest distance between the rounded joins and the true arcs')
+            [CompletionResult]::new('--fill-rule', '--fill-rule', [CompletionResultType]::ParameterName, 'Which winding numbers are inside the input')
+            [CompletionResult]::new('--input-format', '--input-format', [CompletionResultType]::ParameterName, 'Input format (default: from the extension; for stdin, sniffed from the content)')
+            [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
+            [CompletionResult]::new('--output', '--output', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
+            [CompletionResult]::new('-f', '-f', [CompletionResultType]::ParameterName, 'Output format (default: from the output extension; required for stdout)')
+            [CompletionResult]::new('--format', '--format', [CompletionResultType]::ParameterName, 'Output format (default: from the output extension; required for stdout)')
+            [CompletionResult]::new('--quantization', '--quantization', [CompletionResultType]::ParameterName, 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)')
+            [CompletionResult]::new('--msh-version', '--msh-version', [CompletionResultType]::ParameterName, 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1')
+            [CompletionResult]::new('--report', '--report', [CompletionResultType]::ParameterName, 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)')
+            [CompletionResult]::new('-j', '-j', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
+            [CompletionResult]::new('--threads', '--threads', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
+            [CompletionResult]::new('--ascii', '--ascii', [CompletionResultType]::ParameterName, 'Write the text encoding of a format that has a binary one (PLY, STL)')
+            [CompletionResult]::new('--float', '--float', [CompletionResultType]::ParameterName, 'Write 32-bit floats instead of doubles')
+            [CompletionResult]::new('--pretty', '--pretty', [CompletionResultType]::ParameterName, 'Pretty-print the report')
+            [CompletionResult]::new('--timings', '--timings', [CompletionResultType]::ParameterName, 'Add timings (seconds) to the report; off by default so reports are reproducible')
+            [CompletionResult]::new('-q', '-q', [CompletionResultType]::ParameterName, 'Print less (no warnings, no progress, no check summary)')
+            [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Print less (no warnings, no progress, no check summary)')
+            [CompletionResult]::new('-v', '-v', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
+            [CompletionResult]::new('--verbose', '--verbose', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            [CompletionResult]::new('-V', '-V ', [CompletionResultType]::ParameterName, 'Print version')
+            [CompletionResult]::new('--version', '--version', [CompletionResultType]::ParameterName, 'Print version')
+            break
+        }
         'pymesh;minkowski' {
             [CompletionResult]::new('--input-format', '--input-format', [CompletionResultType]::ParameterName, 'Input format (default: from the extension; for stdin, sniffed from the content)')
             [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
@@ -1193,6 +1223,7 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('self-union', 'self-union', [CompletionResultType]::ParameterValue, 'Union of a mesh with itself: resolve self-intersections and overlapping shells')
             [CompletionResult]::new('outer-hull', 'outer-hull', [CompletionResultType]::ParameterValue, 'The outer hull of a mesh (its outermost layer, or every layer), exactly')
             [CompletionResult]::new('cells', 'cells', [CompletionResultType]::ParameterValue, 'Partition space into the cells a mesh''s faces bound, with winding numbers')
+            [CompletionResult]::new('offset', 'offset', [CompletionResultType]::ParameterValue, 'Offset a 2D region by a distance (round joins), through the exact 2D engine')
             [CompletionResult]::new('minkowski', 'minkowski', [CompletionResultType]::ParameterValue, 'Minkowski sum of a closed mesh with a polyline, exactly')
             [CompletionResult]::new('completions', 'completions', [CompletionResultType]::ParameterValue, 'Print a shell completion script (generates completions/)')
             [CompletionResult]::new('man', 'man', [CompletionResultType]::ParameterValue, 'Write man pages into a directory (generates man/)')
@@ -1314,6 +1345,9 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             break
         }
         'pymesh;help;cells' {
+            break
+        }
+        'pymesh;help;offset' {
             break
         }
         'pymesh;help;minkowski' {

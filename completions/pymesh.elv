@@ -59,6 +59,7 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand self-union 'Union of a mesh with itself: resolve self-intersections and overlapping shells'
             cand outer-hull 'The outer hull of a mesh (its outermost layer, or every layer), exactly'
             cand cells 'Partition space into the cells a mesh''s faces bound, with winding numbers'
+            cand offset 'Offset a 2D region by a distance (round joins), through the exact 2D engine'
             cand minkowski 'Minkowski sum of a closed mesh with a polyline, exactly'
             cand completions 'Print a shell completion script (generates completions/)'
             cand man 'Write man pages into a directory (generates man/)'
@@ -1061,6 +1062,34 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand -V 'Print version'
             cand --version 'Print version'
         }
+        &'pymesh;offset'= {
+            cand -d 'How far to move the boundary (negative: inwards)'
+            cand --distance 'How far to move the boundary (negative: inwards)'
+            cand --arc-tolerance 'Largest distance between the rounded joins and the true arcs'
+            cand --fill-rule 'Which winding numbers are inside the input'
+            cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
+            cand -o 'Output file, `-` for stdout. Written atomically'
+            cand --output 'Output file, `-` for stdout. Written atomically'
+            cand -f 'Output format (default: from the output extension; required for stdout)'
+            cand --format 'Output format (default: from the output extension; required for stdout)'
+            cand --quantization 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)'
+            cand --msh-version 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1'
+            cand --report 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)'
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --ascii 'Write the text encoding of a format that has a binary one (PLY, STL)'
+            cand --float 'Write 32-bit floats instead of doubles'
+            cand --pretty 'Pretty-print the report'
+            cand --timings 'Add timings (seconds) to the report; off by default so reports are reproducible'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help (see more with ''--help'')'
+            cand --help 'Print help (see more with ''--help'')'
+            cand -V 'Print version'
+            cand --version 'Print version'
+        }
         &'pymesh;minkowski'= {
             cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
             cand -o 'Output file, `-` for stdout. Written atomically'
@@ -1141,6 +1170,7 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand self-union 'Union of a mesh with itself: resolve self-intersections and overlapping shells'
             cand outer-hull 'The outer hull of a mesh (its outermost layer, or every layer), exactly'
             cand cells 'Partition space into the cells a mesh''s faces bound, with winding numbers'
+            cand offset 'Offset a 2D region by a distance (round joins), through the exact 2D engine'
             cand minkowski 'Minkowski sum of a closed mesh with a polyline, exactly'
             cand completions 'Print a shell completion script (generates completions/)'
             cand man 'Write man pages into a directory (generates man/)'
@@ -1225,6 +1255,8 @@ set edit:completion:arg-completer[pymesh] = {|@words|
         &'pymesh;help;outer-hull'= {
         }
         &'pymesh;help;cells'= {
+        }
+        &'pymesh;help;offset'= {
         }
         &'pymesh;help;minkowski'= {
         }

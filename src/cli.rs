@@ -146,6 +146,9 @@ pub enum Command {
     /// Partition space into the cells a mesh's faces bound, with winding numbers.
     #[command(after_help = cb::CELLS_AFTER)]
     Cells(cb::CellsArgs),
+    /// Offset a 2D region by a distance (round joins), through the exact 2D engine.
+    #[command(after_help = cb::OFFSET_AFTER)]
+    Offset(cb::OffsetArgs),
     /// Minkowski sum of a closed mesh with a polyline, exactly.
     #[command(after_help = cb::MINKOWSKI_AFTER)]
     Minkowski(cb::MinkowskiArgs),

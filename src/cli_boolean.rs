@@ -290,3 +290,40 @@ pub struct MinkowskiArgs {
     #[command(flatten)]
     pub out: OutputArgs,
 }
+
+pub const OFFSET_AFTER: &str = "\
+Offsets a 2D region by --distance with round joins (Clipper's offset with jtRound; PyMesh's
+2D engine): outwards the Minkowski sum with a disk, inwards (negative) the region less its
+boundary's sum with the disk. Each vertex sweeps a disk, a regular polygon inscribed in the
+circle straying at most --arc-tolerance from it (default |distance|/1000), each edge a
+rectangle, and one exact 2D boolean joins them. The input is a flat mesh (its faces), or the
+loops of a .poly's segments or a .wire's edges, filled by --fill-rule. Output: the
+triangulated region as a 2D mesh, or its contours to a .wire. Report: area, num_contours,
+num_holes.
+
+Examples:
+  pymesh offset outline.wire -o grown.ply --distance 0.1
+  pymesh offset part.poly -o shrunk.wire --distance -0.05 --arc-tolerance 1e-4";
+
+/// Options of `offset`.
+#[derive(Debug, Args)]
+pub struct OffsetArgs {
+    /// The region (`-` = stdin).
+    #[arg(value_name = "INPUT")]
+    pub input: PathBuf,
+    /// How far to move the boundary (negative: inwards).
+    #[arg(long, short = 'd', allow_hyphen_values = true)]
+    pub distance: f64,
+    /// Largest distance between the rounded joins and the true arcs.
+    #[arg(long)]
+    pub arc_tolerance: Option<f64>,
+    /// Which winding numbers are inside the input.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub fill_rule: FillRuleArg,
+    /// Input format override.
+    #[command(flatten)]
+    pub format: InputFormat,
+    /// Output.
+    #[command(flatten)]
+    pub out: OutputArgs,
+}

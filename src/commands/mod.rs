@@ -47,6 +47,7 @@ pub fn run(cli: Cli) -> Result<Status> {
         Command::OuterHull(args) => solid::outer_hull(g, args),
         Command::Cells(args) => solid::cells(g, args),
         Command::Minkowski(args) => solid::minkowski(g, args),
+        Command::Offset(args) => planar::offset(g, args),
         Command::Submesh(args) => cleanup::submesh(g, args),
         Command::TetBoundary(args) => cleanup::tet_boundary(g, args),
         Command::Transform(args) => cleanup::transform(g, args),

@@ -11,7 +11,7 @@ use serde_json::{Map, json};
 
 use crate::Status;
 use crate::cli::Global;
-use crate::cli_boolean::{BooleanArgs, EngineArg, FillRuleArg};
+use crate::cli_boolean::{BooleanArgs, EngineArg, FillRuleArg, OffsetArgs};
 use crate::io_plan::{LoadedData, OutputPlan, kind_name};
 use crate::report::{envelope, output_entry, read_entry, write_report};
 
@@ -173,27 +173,46 @@ pub fn boolean_2d(
     let (la, fa) = loops_of(&da)?;
     let (lb, fb) = loops_of(&db)?;
     let fills = [fill_of(a.fill_rule, fa), fill_of(a.fill_rule, fb)];
-    let plan = OutputPlan::new(&a.out, Some(da.format))?;
-    anyhow::ensure!(
-        matches!(plan.format.kind(), Kind::Mesh | Kind::Wire),
-        "cannot write a 2D boolean as {}: give a mesh or a .wire output",
-        plan.format
-    );
-    anyhow::ensure!(
-        !(plan.is_stdout()
-            && a.out
-                .report
-                .as_deref()
-                .is_some_and(|r| r.as_os_str() == "-")),
-        "--report - needs the output to go to a file (-o PATH)"
-    );
+    let plan = plan_2d(&a.out, da.format, "boolean")?;
     let read_time = start.elapsed().as_secs_f64();
     let c = planar_boolean(&[&la, &lb], &fills, &CsgTree::binary(op))
         .map_err(|e| anyhow!("boolean: {e}"))?;
+    let mut fields = result_fields(&c);
+    let fill_name = |f: FillRule| match f {
+        FillRule::EvenOdd => "even-odd",
+        FillRule::NonZero => "non-zero",
+        FillRule::Positive => "positive",
+        FillRule::Negative => "negative",
+    };
+    fields.insert(
+        "fill_rules".into(),
+        json!([fill_name(fills[0]), fill_name(fills[1])]),
+    );
+    let compute = start.elapsed().as_secs_f64() - read_time;
+    let more = write_result(&plan, &c, &mut fields, "boolean")?;
+    let inputs = vec![
+        read_entry(&da.info, &da.path),
+        read_entry(&db.info, &db.path),
+    ];
+    finish(
+        g,
+        &a.out,
+        &plan,
+        "boolean",
+        inputs,
+        fields,
+        start,
+        read_time,
+        compute + more,
+    )
+}
+
+/// The report fields of a 2D result.
+fn result_fields(c: &Contours) -> Map<String, serde_json::Value> {
     let holes = c
         .contours
         .iter()
-        .filter(|cont| contour_area(&c, cont) < 0.0)
+        .filter(|cont| contour_area(c, cont) < 0.0)
         .count();
     let mut fields = Map::new();
     fields.insert("engine".into(), json!("exact-2d"));
@@ -205,61 +224,105 @@ pub fn boolean_2d(
         json!(c.num_intersecting_pairs),
     );
     fields.insert("num_new_vertices".into(), json!(c.num_new_points));
-    let fill_name = |f: FillRule| match f {
-        FillRule::EvenOdd => "even-odd",
-        FillRule::NonZero => "non-zero",
-        FillRule::Positive => "positive",
-        FillRule::Negative => "negative",
-    };
-    fields.insert(
-        "fill_rules".into(),
-        json!([fill_name(fills[0]), fill_name(fills[1])]),
-    );
+    fields
+}
+
+/// Writes a 2D result (contours to a wire format, else its triangulation); returns
+/// the seconds spent computing (triangulation included).
+fn write_result(
+    plan: &OutputPlan,
+    c: &Contours,
+    fields: &mut Map<String, serde_json::Value>,
+    command: &str,
+) -> Result<f64> {
+    let t = Instant::now();
     if plan.format.kind() == Kind::Wire {
-        let w = wire_of(&c);
+        let w = wire_of(c);
         fields.insert("num_vertices".into(), json!(w.vertices.len() / 2));
         fields.insert("num_edges".into(), json!(w.edges.len() / 2));
-        let compute = start.elapsed().as_secs_f64() - read_time;
         plan.write_data(&Data::Wire(w))?;
-        finish(g, a, &plan, da, db, fields, start, read_time, compute)
+        Ok(0.0)
     } else {
-        let mut mesh = pymesh_boolean::planar::triangulate_contours(&c)
-            .map_err(|e| anyhow!("boolean: {e}"))?;
-        let compute = start.elapsed().as_secs_f64() - read_time;
+        let mut mesh = pymesh_boolean::planar::triangulate_contours(c)
+            .map_err(|e| anyhow!("{command}: {e}"))?;
+        let spent = t.elapsed().as_secs_f64();
         let dropped = plan.fit(&mut mesh);
         fields.insert("num_vertices".into(), json!(mesh.num_vertices()));
         fields.insert("num_faces".into(), json!(mesh.num_faces()));
         fields.insert("dropped".into(), json!(dropped));
         plan.write(&mesh)?;
-        finish(g, a, &plan, da, db, fields, start, read_time, compute)
+        Ok(spent)
     }
+}
+
+/// Checks a 2D output plan: a mesh or wire format, no report on stdout with it.
+fn plan_2d(
+    out: &crate::cli::OutputArgs,
+    default: pymesh_io::Format,
+    what: &str,
+) -> Result<OutputPlan> {
+    let plan = OutputPlan::new(out, Some(default))?;
+    anyhow::ensure!(
+        matches!(plan.format.kind(), Kind::Mesh | Kind::Wire),
+        "cannot write a 2D {what} as {}: give a mesh or a .wire output",
+        plan.format
+    );
+    anyhow::ensure!(
+        !(plan.is_stdout() && out.report.as_deref().is_some_and(|r| r.as_os_str() == "-")),
+        "--report - needs the output to go to a file (-o PATH)"
+    );
+    Ok(plan)
+}
+
+/// `pymesh offset INPUT -o OUT --distance D`.
+pub fn offset(g: &Global, a: OffsetArgs) -> Result<Status> {
+    let start = Instant::now();
+    let loaded = crate::io_plan::read_data(&a.input, a.format.input_format.as_deref())?;
+    let (loops, auto) = loops_of(&loaded)?;
+    let plan = plan_2d(&a.out, loaded.format, "offset")?;
+    let read_time = start.elapsed().as_secs_f64();
+    let fill = fill_of(a.fill_rule, auto);
+    let c = pymesh_boolean::planar::offset(&loops, fill, a.distance, a.arc_tolerance)
+        .map_err(|e| anyhow!("offset: {e}"))?;
+    let mut fields = result_fields(&c);
+    fields.insert("distance".into(), json!(a.distance));
+    let compute = start.elapsed().as_secs_f64() - read_time;
+    let more = write_result(&plan, &c, &mut fields, "offset")?;
+    let inputs = vec![read_entry(&loaded.info, &loaded.path)];
+    finish(
+        g,
+        &a.out,
+        &plan,
+        "offset",
+        inputs,
+        fields,
+        start,
+        read_time,
+        compute + more,
+    )
 }
 
 #[allow(clippy::too_many_arguments)]
 fn finish(
     _g: &Global,
-    a: &BooleanArgs,
+    out: &crate::cli::OutputArgs,
     plan: &OutputPlan,
-    da: LoadedData,
-    db: LoadedData,
+    command: &str,
+    inputs: Vec<serde_json::Value>,
     mut fields: Map<String, serde_json::Value>,
     start: Instant,
     read: f64,
     compute: f64,
 ) -> Result<Status> {
-    if let Some(path) = &a.out.report {
-        if a.out.timings {
+    if let Some(path) = &out.report {
+        if out.timings {
             fields.insert(
                 "timings".into(),
                 json!({"read": read, "compute": compute, "total": start.elapsed().as_secs_f64()}),
             );
         }
-        let inputs = vec![
-            read_entry(&da.info, &da.path),
-            read_entry(&db.info, &db.path),
-        ];
-        let report = envelope("boolean", inputs, Some(output_entry(plan)), fields);
-        write_report(path, report, a.out.pretty)?;
+        let report = envelope(command, inputs, Some(output_entry(plan)), fields);
+        write_report(path, report, out.pretty)?;
     }
     Ok(Status::Success)
 }

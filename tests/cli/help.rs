@@ -43,6 +43,7 @@ const COMMANDS: &[&[&str]] = &[
     &["outer-hull"],
     &["cells"],
     &["minkowski"],
+    &["offset"],
     &["completions"],
     &["man"],
 ];

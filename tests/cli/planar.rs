@@ -163,3 +163,34 @@ fn corpus_polys() {
     assert!((x - (u - i)).abs() <= 1e-12 * u);
     assert!(dif <= u && i <= u);
 }
+
+#[test]
+fn offset_a_square() {
+    let d = tmp();
+    let sq = write(
+        d.path(),
+        "sq.wire",
+        "v 0 0\nv 2 0\nv 2 2\nv 0 2\nl 1 2\nl 2 3\nl 3 4\nl 4 1\n",
+    );
+    let o = d.path().join("o.ply");
+    // Outwards: 4 + 8d + πd², less the inscribed disk's shortfall (≤ tol × 2πd).
+    let r = report(&[
+        "offset",
+        s(&sq),
+        "-o",
+        s(&o),
+        "--distance",
+        "0.5",
+        "--arc-tolerance",
+        "1e-4",
+    ]);
+    let a = r["area"].as_f64().unwrap();
+    let exact = 4.0 + 4.0 + std::f64::consts::PI * 0.25;
+    assert!(a <= exact && exact - a < 1e-3, "{a}");
+    assert!((tri_area(&read(&o)) - a).abs() < 1e-12);
+    // Inwards: (2 − 2d)², exactly; to a .wire.
+    let w = d.path().join("o.wire");
+    let r = report(&["offset", s(&sq), "-o", s(&w), "--distance", "-0.25"]);
+    assert!((r["area"].as_f64().unwrap() - 2.25).abs() < 1e-12);
+    assert_eq!(r["num_contours"], 1);
+}

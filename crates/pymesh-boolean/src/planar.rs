@@ -866,3 +866,79 @@ pub fn triangulate_contours(c: &Contours) -> Result<Mesh, BooleanError> {
     }
     Ok(mesh)
 }
+
+/// Offsets the region of `input` (under `fill`) by `distance` with round joins
+/// (Clipper's `jtRound`; negative: inwards): the Minkowski sum with a disk of that
+/// radius, or the region less the sum of its boundary with the disk. The disk is a
+/// regular polygon inscribed in the circle whose sides stray at most `arc_tolerance`
+/// from it (default `|distance|·1e-3`); every edge sweeps a rectangle and every
+/// vertex a disk, and one exact boolean joins them. Errors: a distance or tolerance
+/// that is not finite.
+pub fn offset(
+    input: &Loops,
+    fill: FillRule,
+    distance: f64,
+    arc_tolerance: Option<f64>,
+) -> Result<Contours, BooleanError> {
+    if !distance.is_finite() || arc_tolerance.is_some_and(|t| !t.is_finite() || t <= 0.0) {
+        return Err(BooleanError::Internal(
+            "offset distance and arc tolerance must be finite (tolerance > 0)".into(),
+        ));
+    }
+    let empty = Loops::default();
+    if distance == 0.0 {
+        return boolean_2d(
+            &[input, &empty],
+            &[fill, FillRule::NonZero],
+            &CsgTree::Operand(0),
+        );
+    }
+    let r = distance.abs();
+    let tol = arc_tolerance.unwrap_or(r * 1e-3).min(r);
+    // Sides of the inscribed polygon: its sagitta r(1 − cos(π/n)) ≤ tol.
+    let n = ((std::f64::consts::PI / (1.0 - tol / r).clamp(-1.0, 1.0).acos()).ceil() as usize)
+        .clamp(8, 4096);
+    let circle: Vec<[f64; 2]> = (0..n)
+        .map(|i| {
+            let t = std::f64::consts::TAU * i as f64 / n as f64;
+            [r * t.cos(), r * t.sin()]
+        })
+        .collect();
+    let mut sweep = Loops::default();
+    let push = |sweep: &mut Loops, pts: &[[f64; 2]]| {
+        let base = sweep.points.len() as u32;
+        sweep.points.extend_from_slice(pts);
+        sweep.loops.push((base..base + pts.len() as u32).collect());
+    };
+    for lp in &input.loops {
+        let m = lp.len();
+        for i in 0..m {
+            let a = input.points[lp[i] as usize];
+            let b = input.points[lp[(i + 1) % m] as usize];
+            let disk: Vec<[f64; 2]> = circle.iter().map(|c| [a[0] + c[0], a[1] + c[1]]).collect();
+            push(&mut sweep, &disk);
+            let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+            let len = dx.hypot(dy);
+            if len == 0.0 {
+                continue;
+            }
+            let (nx, ny) = (-dy / len * r, dx / len * r);
+            // Counter-clockwise: a − n, b − n, b + n, a + n.
+            push(
+                &mut sweep,
+                &[
+                    [a[0] - nx, a[1] - ny],
+                    [b[0] - nx, b[1] - ny],
+                    [b[0] + nx, b[1] + ny],
+                    [a[0] + nx, a[1] + ny],
+                ],
+            );
+        }
+    }
+    let tree = if distance > 0.0 {
+        CsgTree::Union(vec![CsgTree::Operand(0), CsgTree::Operand(1)])
+    } else {
+        CsgTree::Difference(Box::new(CsgTree::Operand(0)), Box::new(CsgTree::Operand(1)))
+    };
+    boolean_2d(&[input, &sweep], &[fill, FillRule::NonZero], &tree)
+}

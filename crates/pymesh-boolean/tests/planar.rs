@@ -207,3 +207,39 @@ fn nested_pieces_find_their_face() {
         100.0 - 36.0 + 16.0
     );
 }
+
+#[test]
+fn offsets_of_a_square() {
+    use pymesh_boolean::planar::offset;
+    let sq = poly(&square(0.0, 0.0, 2.0));
+    let pi = std::f64::consts::PI;
+    // Outwards by d: s² + 4sd + πd² (the disk's inscribed polygon loses at most
+    // tol × its perimeter); inwards: (s − 2d)².
+    for (d, tol) in [(0.5, 1e-3), (0.1, 1e-5)] {
+        let c = offset(&sq, FillRule::NonZero, d, Some(tol)).unwrap();
+        let exact = 4.0 + 8.0 * d + pi * d * d;
+        assert!(
+            c.area() <= exact && exact - c.area() <= 2.0 * pi * d * tol * 1.01,
+            "{d}"
+        );
+        assert_eq!(c.contours.len(), 1);
+        let c = offset(&sq, FillRule::NonZero, -d, Some(tol)).unwrap();
+        assert!(
+            (c.area() - (2.0 - 2.0 * d).powi(2)).abs() < 1e-12,
+            "{d}: {}",
+            c.area()
+        );
+    }
+    // Inwards past the middle: nothing left.
+    assert!(
+        offset(&sq, FillRule::NonZero, -1.5, None)
+            .unwrap()
+            .contours
+            .is_empty()
+    );
+    // Zero: the region itself.
+    assert_eq!(
+        offset(&sq, FillRule::NonZero, 0.0, None).unwrap().area(),
+        4.0
+    );
+}
