@@ -325,6 +325,9 @@ fn nest(
             .chain(&scene.hi)
             .map(|x| x.abs())
             .fold(1.0f64, f64::max);
+    if !(reach * 2.0).is_finite() {
+        return Err(BooleanError::OutOfRange(f64::MAX / 16.0));
+    }
     let bvh = Bvh::new(boxes);
     for (c_idx, &g0) in first_group.iter().enumerate() {
         let t = rep(g0);

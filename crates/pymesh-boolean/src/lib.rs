@@ -40,6 +40,10 @@ pub enum BooleanError {
     NotTriangles(usize),
     #[error("the mesh is not closed ({0} boundary edges): a Minkowski sum needs a solid")]
     NotClosed(usize),
+    #[error(
+        "coordinates beyond ±{0:.1e} are out of range (the engine's far points, 8× the largest coordinate, would overflow); scale the input"
+    )]
+    OutOfRange(f64),
     #[error("the path has no points")]
     EmptyPath,
     /// A broken invariant of the engine (a bug): reported, never a wrong mesh.

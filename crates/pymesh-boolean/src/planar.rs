@@ -495,6 +495,9 @@ pub fn boolean_2d(
             .chain(&bbox.hi)
             .map(|x| x.abs())
             .fold(1.0f64, f64::max);
+    if !(reach * 2.0).is_finite() {
+        return Err(BooleanError::OutOfRange(f64::MAX / 16.0));
+    }
     let ebox: Vec<Aabb> = edges
         .iter()
         .enumerate()

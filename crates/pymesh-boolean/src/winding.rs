@@ -242,6 +242,9 @@ pub fn label(
             .chain(&scene.hi)
             .map(|x| x.abs())
             .fold(1.0f64, f64::max);
+    if !(reach * 2.0).is_finite() {
+        return Err(BooleanError::OutOfRange(f64::MAX / 16.0));
+    }
     let fronts: Vec<Result<Vec<i32>, BooleanError>> = roots
         .par_iter()
         .map(|&g| {

@@ -249,3 +249,24 @@ fn rotated_touches_match_pymesh() {
         (17, 30, true, false, 1)
     );
 }
+
+#[test]
+fn huge_and_tiny_scales() {
+    // Shewchuk's arithmetic overflows or underflows far from unit scale; the
+    // predicates then decide exactly in big integers, and the results scale.
+    for s in [1e200, 1e-200, 1e300] {
+        let a = map(&cube([0.0; 3], [2.0; 3]), |p| p.map(|x| x * s));
+        let b = map(&cube([1.0; 3], [3.0; 3]), |p| p.map(|x| x * s));
+        let i = run(&a, &b, Intersection);
+        check(&i, 8, 12, true, true, 1);
+        assert_eq!(bbox(&i), ([s; 3], [2.0 * s; 3]));
+        check(&run(&a, &b, Union), 20, 36, true, true, 1);
+    }
+    // Beyond ~1e307 the far points of the rays would overflow: a clear error.
+    let a = map(&cube([0.0; 3], [1.0; 3]), |p| p.map(|x| x * 1.5e308));
+    let b = cube([0.0; 3], [1.0; 3]);
+    assert!(matches!(
+        boolean(&a, &b, Union),
+        Err(pymesh_boolean::BooleanError::OutOfRange(_))
+    ));
+}

@@ -4,10 +4,71 @@
 //! floating point that falls back to exact expansions when the fast result is
 //! not certain. No epsilon is involved.
 
+use crate::dyadic::Dyadic;
+use crate::ring::{Ring, det3, det4, lift3, sub3};
 use robust::{Coord, Coord3D};
+
+/// Shewchuk's expansions are exact only while no product overflows or underflows.
+/// Inputs whose nonzero magnitudes lie in `[2^-100, 2^100]` keep every product of up
+/// to five coordinate differences (and its error terms) inside the double range;
+/// others are decided in exact dyadic arithmetic instead (slower, and rare: a mesh
+/// in metres at 1e30 or 1e-31).
+#[inline]
+fn in_range(v: &[f64]) -> bool {
+    const LO: f64 = 7.888_609_052_210_118e-31; // 2^-100
+    const HI: f64 = 1.267_650_600_228_229_4e30; // 2^100
+    v.iter().all(|&x| {
+        let a = x.abs();
+        a == 0.0 || (LO..=HI).contains(&a)
+    })
+}
+
+/// `det` of the rows `p_i − q` (3×3) for exact fallbacks.
+fn exact_det3(rows: [[f64; 3]; 3], q: [f64; 3]) -> i8 {
+    let q = lift3::<Dyadic>(q);
+    let [a, b, c] = rows.map(|r| sub3(&lift3::<Dyadic>(r), &q));
+    det3(&a, &b, &c).signum()
+}
+
+/// The lifted determinant of incircle (`dim` 2: rows `[p − q, |p − q|²]`, 3×3) or
+/// insphere (`dim` 3: 4×4), exactly.
+fn exact_lifted(points: &[[f64; 3]], q: [f64; 3], dim: usize) -> i8 {
+    let q = lift3::<Dyadic>(q);
+    let rows: Vec<[Dyadic; 4]> = points
+        .iter()
+        .map(|p| {
+            let d = sub3(&lift3::<Dyadic>(*p), &q);
+            let n = d[0].clone() * d[0].clone()
+                + d[1].clone() * d[1].clone()
+                + d[2].clone() * d[2].clone();
+            if dim == 2 {
+                [d[0].clone(), d[1].clone(), n, Dyadic::lift(0.0)]
+            } else {
+                [d[0].clone(), d[1].clone(), d[2].clone(), n]
+            }
+        })
+        .collect();
+    if dim == 2 {
+        let r = |i: usize| [rows[i][0].clone(), rows[i][1].clone(), rows[i][2].clone()];
+        det3(&r(0), &r(1), &r(2)).signum()
+    } else {
+        det4(&[
+            rows[0].clone(),
+            rows[1].clone(),
+            rows[2].clone(),
+            rows[3].clone(),
+        ])
+        .signum()
+    }
+}
 
 /// Sign of the signed area of triangle `(a, b, c)`: +1 counter-clockwise, -1 clockwise, 0 collinear.
 pub fn orient2d(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> i8 {
+    if !in_range(&[a[0], a[1], b[0], b[1], c[0], c[1]]) {
+        let l = |p: [f64; 2]| [p[0], p[1], 0.0];
+        // det [b − a, c − a, e_z] = the 2D orientation.
+        return exact_det3([l(b), l(c), [a[0], a[1], 1.0]], l(a));
+    }
     let d = robust::orient2d(
         Coord { x: a[0], y: a[1] },
         Coord { x: b[0], y: b[1] },
@@ -24,6 +85,11 @@ pub fn incircle(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> Option<i8
     if o == 0 {
         return None;
     }
+    if !in_range(&[a[0], a[1], b[0], b[1], c[0], c[1], d[0], d[1]]) {
+        let l = |p: [f64; 2]| [p[0], p[1], 0.0];
+        // Positive inside for counter-clockwise (a, b, c), as Shewchuk's.
+        return Some(o * exact_lifted(&[l(a), l(b), l(c)], l(d), 2));
+    }
     let c2 = |p: [f64; 2]| Coord { x: p[0], y: p[1] };
     // Shewchuk's incircle is positive inside for counter-clockwise (a, b, c).
     Some(o * sign(robust::incircle(c2(a), c2(b), c2(c), c2(d))))
@@ -34,6 +100,9 @@ pub fn incircle(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> Option<i8
 ///
 /// (Shewchuk's `orient3d` has the opposite sign convention; this flips it.)
 pub fn orient3d(a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3]) -> i8 {
+    if !in_range(&[a, b, c, d].concat()) {
+        return exact_det3([b, c, d], a);
+    }
     let c3 = |p: [f64; 3]| Coord3D {
         x: p[0],
         y: p[1],
@@ -52,6 +121,12 @@ pub fn insphere(a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3], e: [f64; 3])
     let o = orient3d(a, b, c, d);
     if o == 0 {
         return None;
+    }
+    if !in_range(&[a, b, c, d, e].concat()) {
+        // Rows p − e for p = a..d: positive when e is inside for positive (a, b, c, d)
+        // in our orientation (det [b − a, c − a, d − a] > 0): the lifted determinant
+        // is then negative, hence the sign flip.
+        return Some(-o * exact_lifted(&[a, b, c, d], e, 3));
     }
     let c3 = |p: [f64; 3]| Coord3D {
         x: p[0],
@@ -137,5 +212,36 @@ mod tests {
         assert!(collinear3d(a, b, c));
         let c2 = [0.3, 0.30000000000000004, 0.3];
         assert!(!collinear3d(a, b, c2));
+    }
+}
+
+#[cfg(test)]
+mod range_tests {
+    use super::*;
+
+    /// Far outside Shewchuk's safe range (products overflow or underflow), the
+    /// exact fallback gives the signs the same configurations have at unit scale.
+    #[test]
+    fn huge_and_tiny_coordinates() {
+        for s in [1e300, 1e-300, 1e150, 1e-160, 1.0] {
+            let p2 = |x: f64, y: f64| [x * s, y * s];
+            assert_eq!(orient2d(p2(0., 0.), p2(1., 0.), p2(0., 1.)), 1, "{s}");
+            assert_eq!(orient2d(p2(0., 0.), p2(1., 1.), p2(2., 2.)), 0, "{s}");
+            assert_eq!(orient2d(p2(0., 0.), p2(0., 1.), p2(1., 0.)), -1, "{s}");
+            let (a, b, c) = (p2(0., 0.), p2(1., 0.), p2(0., 1.));
+            assert_eq!(incircle(a, b, c, p2(0.5, 0.4)), Some(1), "{s}");
+            assert_eq!(incircle(a, c, b, p2(2., 2.)), Some(-1), "{s}");
+            assert_eq!(incircle(a, b, c, p2(1., 1.)), Some(0), "{s}");
+            let p3 = |x: f64, y: f64, z: f64| [x * s, y * s, z * s];
+            let o = p3(0., 0., 0.);
+            let (x, y, z) = (p3(1., 0., 0.), p3(0., 1., 0.), p3(0., 0., 1.));
+            assert_eq!(orient3d(o, x, y, z), 1, "{s}");
+            assert_eq!(orient3d(o, y, x, z), -1, "{s}");
+            assert_eq!(orient3d(o, x, y, p3(1., 1., 0.)), 0, "{s}");
+            assert_eq!(insphere(o, x, y, z, p3(0.2, 0.2, 0.2)), Some(1), "{s}");
+            assert_eq!(insphere(o, y, x, z, p3(0.2, 0.2, 0.2)), Some(1), "{s}");
+            assert_eq!(insphere(o, x, y, z, p3(2., 2., 2.)), Some(-1), "{s}");
+            assert_eq!(insphere(o, x, y, z, p3(1., 1., 0.)), Some(0), "{s}");
+        }
     }
 }
