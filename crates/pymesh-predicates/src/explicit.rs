@@ -9,18 +9,20 @@ use crate::ring::{Ring, det3, det4, lift3, sub3};
 use robust::{Coord, Coord3D};
 
 /// Shewchuk's expansions are exact only while no product overflows or underflows.
-/// Inputs whose nonzero magnitudes lie in `[2^-100, 2^100]` keep every product of up
+/// Inputs whose nonzero magnitudes lie in `[2^-100, 2^101)` keep every product of up
 /// to five coordinate differences (and its error terms) inside the double range;
 /// others are decided in exact dyadic arithmetic instead (slower, and rare: a mesh
 /// in metres at 1e30 or 1e-31).
 #[inline]
 fn in_range(v: &[f64]) -> bool {
-    const LO: f64 = 7.888_609_052_210_118e-31; // 2^-100
-    const HI: f64 = 1.267_650_600_228_229_4e30; // 2^100
-    v.iter().all(|&x| {
-        let a = x.abs();
-        a == 0.0 || (LO..=HI).contains(&a)
-    })
+    // Branch-free on the biased exponents (923 = 1023 − 100): this runs before
+    // every predicate, so it must cost a few integer operations per coordinate.
+    let bad = v.iter().fold(0u64, |acc, &x| {
+        let bits = x.to_bits() & !(1 << 63);
+        let e = bits >> 52;
+        acc | (u64::from(bits != 0) & u64::from(e.wrapping_sub(923) > 200))
+    });
+    bad == 0
 }
 
 /// `det` of the rows `p_i − q` (3×3) for exact fallbacks.
