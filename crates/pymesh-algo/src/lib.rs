@@ -9,6 +9,7 @@ pub mod carry;
 pub mod cleanup;
 pub mod generate;
 pub mod highlight;
+pub mod hull;
 pub mod meshstat;
 pub mod remesh;
 pub mod spatial;
