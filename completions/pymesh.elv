@@ -57,6 +57,7 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand boolean 'Union, intersection, difference or symmetric difference of two meshes, exactly'
             cand csg 'Evaluate a CSG tree of meshes (PyMesh''s CSGTree JSON) in one arrangement'
             cand self-union 'Union of a mesh with itself: resolve self-intersections and overlapping shells'
+            cand hull 'Exact convex hull (2D or 3D) of a mesh''s vertices or a point set'
             cand completions 'Print a shell completion script (generates completions/)'
             cand man 'Write man pages into a directory (generates man/)'
             cand help 'Print this message or the help of the given subcommand(s)'
@@ -1002,6 +1003,32 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand -V 'Print version'
             cand --version 'Print version'
         }
+        &'pymesh;hull'= {
+            cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
+            cand -o 'Output file, `-` for stdout. Written atomically'
+            cand --output 'Output file, `-` for stdout. Written atomically'
+            cand -f 'Output format (default: from the output extension; required for stdout)'
+            cand --format 'Output format (default: from the output extension; required for stdout)'
+            cand --quantization 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)'
+            cand --msh-version 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1'
+            cand --report 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)'
+            cand --engine 'PyMesh''s engine names, accepted for compatibility: every one is pymesh''s exact hull'
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --ascii 'Write the text encoding of a format that has a binary one (PLY, STL)'
+            cand --float 'Write 32-bit floats instead of doubles'
+            cand --pretty 'Pretty-print the report'
+            cand --timings 'Add timings (seconds) to the report; off by default so reports are reproducible'
+            cand --maps 'Also put source_vertex (one input index per hull vertex) in the report'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help'
+            cand --help 'Print help'
+            cand -V 'Print version'
+            cand --version 'Print version'
+        }
         &'pymesh;completions'= {
             cand -j 'Worker threads (default: all cores). Output is identical for any value'
             cand --threads 'Worker threads (default: all cores). Output is identical for any value'
@@ -1056,6 +1083,7 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand boolean 'Union, intersection, difference or symmetric difference of two meshes, exactly'
             cand csg 'Evaluate a CSG tree of meshes (PyMesh''s CSGTree JSON) in one arrangement'
             cand self-union 'Union of a mesh with itself: resolve self-intersections and overlapping shells'
+            cand hull 'Exact convex hull (2D or 3D) of a mesh''s vertices or a point set'
             cand completions 'Print a shell completion script (generates completions/)'
             cand man 'Write man pages into a directory (generates man/)'
             cand help 'Print this message or the help of the given subcommand(s)'
@@ -1135,6 +1163,8 @@ set edit:completion:arg-completer[pymesh] = {|@words|
         &'pymesh;help;csg'= {
         }
         &'pymesh;help;self-union'= {
+        }
+        &'pymesh;help;hull'= {
         }
         &'pymesh;help;completions'= {
         }

@@ -140,6 +140,9 @@ pub enum Command {
     /// Union of a mesh with itself: resolve self-intersections and overlapping shells.
     #[command(after_help = cb::SELF_UNION_AFTER)]
     SelfUnion(cb::SelfUnionArgs),
+    /// Exact convex hull (2D or 3D) of a mesh's vertices or a point set.
+    #[command(after_help = HULL_AFTER)]
+    Hull(HullArgs),
     /// Print a shell completion script (generates completions/).
     #[command(hide = true)]
     Completions(CompletionsArgs),
@@ -753,6 +756,57 @@ pub struct HighlightArgs {
     /// Output.
     #[command(flatten)]
     pub out: OutputArgs,
+}
+
+const HULL_AFTER: &str = "\
+PyMesh's convex_hull, exact: every decision is an exact predicate (no tolerance, no
+joggle). The hull's vertices are the extreme input points only: points on a facet or an
+edge are not vertices, duplicates count once (the smallest index); flat facets are
+triangulated as fans of their corners. Output: a triangle mesh (3D: outward faces; 2D: the
+polygon, counter-clockwise, as a fan) with the vertex attribute source_vertex (the input
+index of each vertex); with a .wire output, the hull's edges instead.
+Input: any mesh file (its vertices), a .dmat matrix of n×2 or n×3 points, .poly/.smesh
+points, .wire vertices.
+Degenerate inputs: 3D points all in one plane give the convex polygon in that plane,
+one-sided, facing the positive side of the axis most aligned with its normal; collinear
+points give the two end points and no faces; identical points one vertex. The report
+says which (degeneracy: none, coplanar, collinear, point).
+Report: num_vertices, num_faces, dim, degeneracy, num_facets (3D planar facets before
+triangulation), num_input_points, engine; source_vertex with --maps.
+
+Examples:
+  pymesh hull bunny.obj -o bunny_hull.ply --report -
+  pymesh hull points.dmat -o hull.obj --engine qhull
+  pymesh hull outline.obj -o outline_hull.wire        # the boundary polygon's edges";
+
+/// The hull engines PyMesh names; all run pymesh's exact hull.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum HullEngine {
+    Auto,
+    Qhull,
+    Cgal,
+    Triangle,
+    Tetgen,
+}
+
+/// Options of `hull`.
+#[derive(Debug, Args)]
+pub struct HullArgs {
+    /// Input mesh or point set (`-` = stdin).
+    #[arg(value_name = "MESH|POINTS")]
+    pub input: PathBuf,
+    /// Input format override.
+    #[command(flatten)]
+    pub format: InputFormat,
+    /// Output.
+    #[command(flatten)]
+    pub out: OutputArgs,
+    /// PyMesh's engine names, accepted for compatibility: every one is pymesh's exact hull.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub engine: HullEngine,
+    /// Also put source_vertex (one input index per hull vertex) in the report.
+    #[arg(long)]
+    pub maps: bool,
 }
 
 /// Options of `completions`.

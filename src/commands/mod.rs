@@ -8,6 +8,7 @@ mod convert;
 mod generate;
 mod generated;
 mod highlight;
+mod hull;
 mod info;
 
 use anyhow::{Context, Result};
@@ -42,6 +43,7 @@ pub fn run(cli: Cli) -> Result<Status> {
         Command::Boolean(args) => boolean::boolean(g, args),
         Command::Csg(args) => boolean::csg_tree(g, args),
         Command::SelfUnion(args) => boolean::self_union(g, args),
+        Command::Hull(args) => hull::run(g, args),
         Command::Submesh(args) => cleanup::submesh(g, args),
         Command::TetBoundary(args) => cleanup::tet_boundary(g, args),
         Command::Transform(args) => cleanup::transform(g, args),

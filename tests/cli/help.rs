@@ -40,6 +40,7 @@ const COMMANDS: &[&[&str]] = &[
     &["boolean"],
     &["csg"],
     &["self-union"],
+    &["hull"],
     &["completions"],
     &["man"],
 ];

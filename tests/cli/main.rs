@@ -10,6 +10,7 @@ mod generate;
 mod generated;
 mod help;
 mod highlight;
+mod hull;
 mod info;
 mod pipelines;
 mod quality;
