@@ -40,7 +40,7 @@ REPO = os.path.dirname(HERE)
 OUT = os.path.join(HERE, "out")
 INPUTS = os.path.join(OUT, "inputs")
 WORK = os.path.join(OUT, "work")
-PEER_MODULES = ("trimesh", "meshio", "pymeshlab", "libigl", "manifold3d")
+PEER_MODULES = ("trimesh", "meshio", "pymeshlab", "libigl", "manifold3d", "scipy")
 INPUT_VERSION = "1"  # bump when the generated inputs change, to invalidate the cache
 FULL = False         # --full: also the peers a workload runs only then (Workload.full_only)
 PYMESH_TIMEOUT = 600.0  # --timeout: a pymesh run still going after this many seconds is killed
@@ -1673,6 +1673,110 @@ register(Workload(
          "compute_selection_by_self_intersections_per_face",
     verify=_verify_no_pairs,
 ))
+
+# ----------------------------------------------------------------------------------------------
+# Convex hulls (issue 7): pymesh hull (a subprocess: read a binary .dmat of the points, exact
+# hull, write a binary PLY) against scipy's qhull ConvexHull and trimesh.convex.convex_hull
+# (qhull, plus trimesh's orientation fix), in memory, on the same points.
+# ----------------------------------------------------------------------------------------------
+
+HULL_N = 1_000_000
+HULL_TARGETS = {"uniform": 0.15, "sphere": 2.0}   # issue 7: seconds for 1M points
+
+
+def _write_dmat(path, P):
+    """Binary libigl .dmat (`0 0`, `cols rows`, little-endian doubles, column-major), atomically."""
+    import numpy as np
+    tmp = path + ".tmp"
+    with open(tmp, "wb") as fh:
+        fh.write(b"0 0\n%d %d\n" % (P.shape[1], P.shape[0]))
+        fh.write(np.asfortranarray(P, dtype="<f8").tobytes(order="F"))
+    os.replace(tmp, path)
+
+
+def hull_points(kind, n=HULL_N):
+    """(path, P): n seeded points uniform in the unit cube, or on the unit sphere (normalised
+    Gaussians: every point is a hull vertex), as a binary .dmat, cached."""
+    import numpy as np
+    path = os.path.join(INPUTS, "hull_%s_%d.dmat" % (kind, n))
+
+    def make(path):
+        log("  generating %s ..." % os.path.basename(path))
+        rng = np.random.default_rng(7)
+        if kind == "uniform":
+            P = rng.random((n, 3))
+        else:
+            P = rng.normal(size=(n, 3))
+            P /= np.linalg.norm(P, axis=1)[:, None]
+        _write_dmat(path, P)
+
+    _cached(path, "v%s hull %s %d" % (INPUT_VERSION, kind, n), make)
+    with open(path, "rb") as fh:
+        fh.readline()
+        cols, rows = (int(x) for x in fh.readline().split())
+        P = np.frombuffer(fh.read(), dtype="<f8").reshape(cols, rows).T.copy()
+    return path, P
+
+
+def _scipy_hull(p):
+    import scipy.spatial
+    h = scipy.spatial.ConvexHull(p["P"])
+    return h.vertices, h.simplices
+
+
+def _trimesh_hull(p):
+    return _trimesh().convex.convex_hull(p["P"])
+
+
+def _verify_hull(kind):
+    """pymesh's report (the last run): the hull's counts, its compute time (the hull alone, from
+    --timings: read and write excluded) and, for the sphere, every point a vertex."""
+    def verify(p):
+        with open(p["report"]) as fh:
+            r = json.load(fh)
+        t = r["timings"]
+        V, F = load_tri(p["out"])
+        closed, om = edge_check(F)
+        p.setdefault("info", []).append(
+            "pymesh hull V=%d F=%d %s; pymesh compute %.3f s (read %.3f, write %.3f, total %.3f)" % (
+                r["num_vertices"], r["num_faces"],
+                "closed+oriented" if closed and om else "NOT closed/oriented",
+                t["compute"], t["read"], t["write"], t["total"]))
+        if not (closed and om):
+            return "pymesh's hull is not a closed oriented manifold"
+        if kind == "sphere" and r["num_vertices"] != len(p["P"]):
+            return "%d of %d points on the sphere are hull vertices" % (r["num_vertices"], len(p["P"]))
+        return None
+    return verify
+
+
+def add_hull(kind):
+    def prep():
+        path, P = hull_points(kind)
+        return {"size": "%s pts" % human_count(len(P)), "path": path, "P": P, "elems": len(P),
+                "bytes": os.path.getsize(path), "out": workdir("hull_%s.ply" % kind),
+                "report": workdir("hull_%s.json" % kind)}
+
+    secs = HULL_TARGETS[kind]
+    register(Workload(
+        name="hull/%s-1M" % kind,
+        prepare=prep,
+        pymesh=lambda p: ["hull", p["path"], "-o", p["out"], "--timings", "--report", p["report"]],
+        peers={"scipy": _scipy_hull, "trimesh": _trimesh_hull},
+        elem_rate="pt",
+        rate_target=(HULL_N / secs, "issue 7: 1M %s points ≤ %g s" % (kind, secs)),
+        quick=kind == "uniform",
+        note="convex hull of 1M points %s (seeded). pymesh: hull POINTS.dmat -o H.ply (read, exact "
+             "hull, write; the note gives the compute time alone); scipy: spatial.ConvexHull(P) "
+             "(qhull); trimesh: convex.convex_hull(P) (qhull + orientation)" % (
+                 "uniform in the unit cube" if kind == "uniform" else
+                 "on the unit sphere (all on the hull)"),
+        verify=_verify_hull(kind),
+    ))
+
+
+for _kind in ("uniform", "sphere"):
+    add_hull(_kind)
 
 # ----------------------------------------------------------------------------------------------
 # Running and reporting
