@@ -204,8 +204,9 @@ pub const OUTER_HULL_AFTER: &str = "\
 The outer hull of a mesh (PyMesh's compute_outer_hull): the faces that separate the
 outside (the unbounded cell of the space the faces divide) from the rest, oriented
 outwards, after resolving every self-intersection exactly. For closed, outward-oriented
-shells it is the boundary of their union. Output attributes: flipped (1 where a face
-runs against its input face) and face_sources (its input face). With --all-layers, the
+shells it is the boundary of their union; a face with the outside on both of its sides
+(an open sheet, a fin) bounds nothing and is left out. Output attributes: flipped (1 where
+a face runs against its input face) and face_sources (its input face). With --all-layers, the
 hull is peeled again and again: layer k holds the faces between cells k - 1 and k faces
 deep (the fewest faces a path to the outside crosses), oriented outwards, written to
 OUT's name with _0, _1, ... before the extension, outermost first (PyMesh's
