@@ -271,8 +271,16 @@ num_prisms, num_thin_prisms_skipped (faces almost parallel to a segment whose sw
 thinner than rounding can resolve), flipped_input (an inside-out input is used flipped)
 and the arrangement's counts.
 
+When the second file is a mesh with faces, the sum is of two convex solids: the exact
+convex hull of the sums of the two meshes' hull vertices (each sum rounded to doubles),
+which is the Minkowski sum when both are convex and the sum of their convex hulls
+otherwise. Whether each is exactly convex (closed, one piece, a sphere's topology, every
+edge convex by orient3d) is reported (convex_inputs, non_convexity) and warned about:
+flat faces rounded to doubles are often not exactly convex.
+
 Examples:
   pymesh minkowski part.stl path.wire -o swept.stl
+  pymesh minkowski box.ply ball.ply -o rounded-box.ply
   pymesh minkowski ball.ply path.dmat -o tube.ply --report -";
 
 /// Options of `minkowski`.
@@ -281,7 +289,7 @@ pub struct MinkowskiArgs {
     /// The mesh (`-` = stdin).
     #[arg(value_name = "MESH")]
     pub input: PathBuf,
-    /// The path: .wire, .obj lines, .dmat, or a point set.
+    /// The path (.wire, .obj lines, .dmat, a point set), or a convex mesh.
     #[arg(value_name = "PATH")]
     pub path: PathBuf,
     /// Input format override (for the mesh).

@@ -97,7 +97,8 @@ pub fn run(g: &Global, a: HullArgs) -> Result<Status> {
     };
     let num_input_points = points.len() / dim.max(1);
     let read_time = start.elapsed().as_secs_f64();
-    let hull = convex_hull(points, dim).map_err(|e| anyhow!("hull: {}: {e}", loaded.path))?;
+    let mut hull = convex_hull(points, dim).map_err(|e| anyhow!("hull: {}: {e}", loaded.path))?;
+    let (hull_vertices, hull_faces) = (hull.num_vertices(), hull.num_faces());
     let hull_time = start.elapsed().as_secs_f64() - read_time;
     let mut dropped = Vec::new();
     let mut num_edges = None;
@@ -106,7 +107,15 @@ pub fn run(g: &Global, a: HullArgs) -> Result<Status> {
         num_edges = Some(wire.edges.len() / 2);
         plan.write_data(&Data::Wire(wire))?;
     } else {
-        let mut out = hull.to_mesh();
+        // The arrays move into the mesh (a 1M-vertex hull would copy ~50 MB).
+        let mut out = Mesh {
+            vertices: std::mem::take(&mut hull.vertices),
+            faces: std::mem::take(&mut hull.faces),
+            ..Mesh::empty(hull.dim)
+        };
+        let src = hull.source_vertex.iter().map(|&i| f64::from(i)).collect();
+        out.set_attribute("source_vertex", Domain::Vertex, 1, src)
+            .map_err(|e| anyhow!("hull: {e}"))?;
         if let Some(m) = mesh {
             // The input's vertex attributes follow their vertices; ours stays.
             let own = out.attributes.remove("source_vertex");
@@ -130,8 +139,8 @@ pub fn run(g: &Global, a: HullArgs) -> Result<Status> {
     if g.verbose > 0 && !g.quiet {
         eprintln!(
             "pymesh: hull: {} vertices, {} faces from {} points{}",
-            hull.num_vertices(),
-            hull.num_faces(),
+            hull_vertices,
+            hull_faces,
             num_input_points,
             note(hull.degeneracy)
                 .map(|n| format!(" ({n})"))
@@ -140,8 +149,8 @@ pub fn run(g: &Global, a: HullArgs) -> Result<Status> {
     }
     if let Some(path) = &a.out.report {
         let mut fields = Map::new();
-        fields.insert("num_vertices".into(), json!(hull.num_vertices()));
-        fields.insert("num_faces".into(), json!(hull.num_faces()));
+        fields.insert("num_vertices".into(), json!(hull_vertices));
+        fields.insert("num_faces".into(), json!(hull_faces));
         fields.insert("num_voxels".into(), json!(0));
         if let Some(e) = num_edges {
             fields.insert("num_edges".into(), json!(e));

@@ -292,10 +292,83 @@ fn read_path(path: &Path) -> Result<Vec<[f64; 3]>> {
     }
 }
 
+/// The second operand when it is a mesh with faces (a convex polytope to add).
+fn second_mesh(path: &Path) -> Result<Option<(Mesh, crate::io_plan::LoadedData)>> {
+    if path.as_os_str() == "-" {
+        return Ok(None);
+    }
+    let is_obj = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("obj"));
+    if is_obj
+        && std::fs::read(path)
+            .is_ok_and(|b| !b.split(|&c| c == b'\n').any(|l| l.starts_with(b"f ")))
+    {
+        // An .obj without faces is a path of `l` lines.
+        return Ok(None);
+    }
+    let mut loaded = read_data(path, None)?;
+    match std::mem::replace(&mut loaded.data, Data::Mesh(Mesh::empty(3))) {
+        Data::Mesh(m) if m.num_faces() > 0 => Ok(Some((m, loaded))),
+        _ => Ok(None),
+    }
+}
+
+/// `pymesh minkowski A B -o OUT` for two convex meshes: the hull of the vertex sums.
+fn minkowski_convex(
+    g: &Global,
+    a: &MinkowskiArgs,
+    ma: Mesh,
+    la: crate::io_plan::LoadedData,
+    (mb, lb): (Mesh, crate::io_plan::LoadedData),
+    start: Instant,
+) -> Result<Status> {
+    let plan = plan_for(&a.out, la.format)?;
+    let read = start.elapsed().as_secs_f64();
+    use pymesh_algo::hull::minkowski::{minkowski_sum_convex, non_convexity};
+    let why: Vec<Option<String>> = [&ma, &mb].iter().map(|m| non_convexity(m)).collect();
+    for (w, l) in why.iter().zip([&la, &lb]) {
+        if let (Some(w), false) = (w, g.quiet) {
+            eprintln!(
+                "pymesh: warning: {} is not exactly convex ({w}): the sum is of its convex hull",
+                l.path
+            );
+        }
+    }
+    let hull = minkowski_sum_convex(&ma, &mb).map_err(|e| anyhow!("minkowski: {e}"))?;
+    let mut out = hull.into_mesh();
+    out.attributes.remove("source_vertex");
+    let compute = start.elapsed().as_secs_f64() - read;
+    let dropped = fit_and_write(g, &plan, &mut out)?;
+    if let Some(rp) = &a.out.report {
+        let mut fields = Map::new();
+        fields.insert(
+            "convex_inputs".into(),
+            json!(why.iter().map(|w| w.is_none()).collect::<Vec<_>>()),
+        );
+        fields.insert("non_convexity".into(), json!(why));
+        counts(&out, &mut fields);
+        fields.insert("dropped".into(), json!(dropped));
+        if a.out.timings {
+            fields.insert("timings".into(), timings(start, read, compute));
+        }
+        let inputs = vec![
+            read_entry(&la.info, &la.path),
+            read_entry(&lb.info, &lb.path),
+        ];
+        let report = envelope("minkowski", inputs, Some(output_entry(&plan)), fields);
+        write_report(rp, report, a.out.pretty)?;
+    }
+    Ok(Status::Success)
+}
+
 /// `pymesh minkowski MESH PATH -o OUT`.
 pub fn minkowski(g: &Global, a: MinkowskiArgs) -> Result<Status> {
     let start = Instant::now();
     let (mesh, loaded) = read_mesh(&a.input, &a.format)?;
+    if let Some(other) = second_mesh(&a.path)? {
+        return minkowski_convex(g, &a, mesh, loaded, other, start);
+    }
     let path = read_path(&a.path)?;
     let plan = plan_for(&a.out, loaded.format)?;
     let read = start.elapsed().as_secs_f64();

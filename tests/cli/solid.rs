@@ -206,3 +206,69 @@ fn minkowski_of_a_box_and_paths() {
     assert!(err.contains("branches"), "{err}");
     assert!(!d.path().join("y.ply").exists());
 }
+
+#[test]
+fn minkowski_of_two_convex_meshes() {
+    let d = tmp();
+    let a = d.path().join("a.ply");
+    let b = d.path().join("b.ply");
+    ok(&[
+        "generate",
+        "box",
+        "--box-min",
+        "0",
+        "0",
+        "0",
+        "--box-max",
+        "1",
+        "2",
+        "3",
+        "-o",
+        s(&a),
+    ]);
+    ok(&[
+        "generate",
+        "box",
+        "--box-min",
+        "-1",
+        "-1",
+        "-1",
+        "--box-max",
+        "0.5",
+        "0.5",
+        "0.5",
+        "-o",
+        s(&b),
+    ]);
+    let o = d.path().join("sum.ply");
+    let r = report(&["minkowski", s(&a), s(&b), "-o", s(&o)]);
+    assert_eq!(r["convex_inputs"], serde_json::json!([true, true]));
+    let m = read(&o);
+    assert_eq!(m.num_vertices(), 8);
+    assert!((volume(&m) - 2.5 * 3.5 * 4.5).abs() < 1e-12);
+    // A non-convex operand (two overlapping boxes): the sum of its hull, with a
+    // warning and the reason in the report.
+    let c = d.path().join("c.ply");
+    ok(&["merge", s(&a), s(&b), "-o", s(&c)]);
+    let x = d.path().join("x.ply");
+    let out = pymesh()
+        .args(["minkowski", s(&a), s(&c), "-o", s(&x), "--report", "-"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("not exactly convex"));
+    let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(r["convex_inputs"], serde_json::json!([true, false]));
+    assert!(r["non_convexity"][1].as_str().unwrap().contains("pieces"));
+    // The hull of all pairwise vertex sums, computed directly.
+    let (ma, mc) = (read(&a), read(&c));
+    let mut sums = Vec::new();
+    for p in ma.vertices.chunks(3) {
+        for q in mc.vertices.chunks(3) {
+            sums.extend([p[0] + q[0], p[1] + q[1], p[2] + q[2]]);
+        }
+    }
+    let direct = pymesh_algo::hull::convex_hull(&sums, 3).unwrap().to_mesh();
+    assert!((volume(&read(&x)) - volume(&direct)).abs() < 1e-12);
+    assert_eq!(read(&x).num_vertices(), direct.num_vertices());
+}

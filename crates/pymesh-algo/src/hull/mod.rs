@@ -43,6 +43,7 @@
 
 mod facets;
 mod filter;
+pub mod minkowski;
 mod planar;
 mod prefilter;
 mod quickhull;
@@ -117,12 +118,17 @@ impl Hull {
     /// The hull as a triangle mesh of the input's dimension, with the vertex attribute
     /// `source_vertex` (PyMesh's output of `convex_hull`).
     pub fn to_mesh(&self) -> Mesh {
+        self.clone().into_mesh()
+    }
+
+    /// As [`Self::to_mesh`], without copying the arrays.
+    pub fn into_mesh(self) -> Mesh {
+        let src = self.source_vertex.iter().map(|&i| f64::from(i)).collect();
         let mut mesh = Mesh {
-            vertices: self.vertices.clone(),
-            faces: self.faces.clone(),
+            vertices: self.vertices,
+            faces: self.faces,
             ..Mesh::empty(self.dim)
         };
-        let src = self.source_vertex.iter().map(|&i| f64::from(i)).collect();
         mesh.set_attribute("source_vertex", Domain::Vertex, 1, src)
             .expect("one source per vertex");
         mesh
