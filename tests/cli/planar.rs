@@ -194,3 +194,48 @@ fn offset_a_square() {
     assert!((r["area"].as_f64().unwrap() - 2.25).abs() < 1e-12);
     assert_eq!(r["num_contours"], 1);
 }
+
+#[test]
+fn two_d_outputs_are_identical_for_any_thread_count() {
+    let d = tmp();
+    // Two random self-intersecting 300-gons.
+    let mut seed = 0x2545_f491_4f6c_dd1du64;
+    let mut next = || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut polys = Vec::new();
+    for k in 0..2 {
+        let mut t = String::new();
+        for _ in 0..300 {
+            t += &format!("v {} {}\n", next() + 0.3 * k as f64, next());
+        }
+        for i in 0..300 {
+            t += &format!("l {} {}\n", i + 1, (i + 1) % 300 + 1);
+        }
+        polys.push(write(d.path(), &format!("p{k}.wire"), &t));
+    }
+    let outs: Vec<Vec<u8>> = ["1", "2"]
+        .iter()
+        .map(|j| {
+            let o = d.path().join(format!("u{j}.ply"));
+            ok(&[
+                "-j",
+                j,
+                "boolean",
+                s(&polys[0]),
+                s(&polys[1]),
+                "--op",
+                "union",
+                "--fill-rule",
+                "non-zero",
+                "-o",
+                s(&o),
+            ]);
+            std::fs::read(&o).unwrap()
+        })
+        .collect();
+    assert_eq!(outs[0], outs[1]);
+}

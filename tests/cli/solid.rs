@@ -272,3 +272,23 @@ fn minkowski_of_two_convex_meshes() {
     assert!((volume(&read(&x)) - volume(&direct)).abs() < 1e-12);
     assert_eq!(read(&x).num_vertices(), direct.num_vertices());
 }
+
+#[test]
+fn outputs_are_identical_for_any_thread_count() {
+    let d = tmp();
+    let a = sphere(d.path(), "a.ply", 1.0, [0.0; 3], 3);
+    let b = sphere(d.path(), "b.ply", 1.0, [0.3, 0.2, 0.1], 3);
+    let ab = d.path().join("ab.ply");
+    ok(&["merge", s(&a), s(&b), "-o", s(&ab)]);
+    for cmd in ["cells", "outer-hull"] {
+        let outs: Vec<Vec<u8>> = ["1", "2", "3"]
+            .iter()
+            .map(|j| {
+                let o = d.path().join(format!("{cmd}_{j}.ply"));
+                ok(&["-j", j, cmd, s(&ab), "-o", s(&o)]);
+                std::fs::read(&o).unwrap()
+            })
+            .collect();
+        assert!(outs.windows(2).all(|w| w[0] == w[1]), "{cmd}");
+    }
+}
