@@ -88,6 +88,61 @@ impl Contours {
     }
 }
 
+/// A fast hash for integer keys, seeded per process (std's SipHash took a tenth of a
+/// 2D boolean; a fixed function would let a crafted file make every probe collide).
+#[derive(Clone, Copy)]
+struct Seeded(u64);
+
+impl std::hash::BuildHasher for Seeded {
+    type Hasher = Fold;
+    fn build_hasher(&self) -> Fold {
+        Fold(self.0)
+    }
+}
+
+impl Seeded {
+    fn new() -> Self {
+        use std::hash::BuildHasher;
+        Seeded(std::collections::hash_map::RandomState::new().hash_one(0x2d_u64) | 1)
+    }
+}
+
+/// Multiply-fold over the key's words.
+struct Fold(u64);
+
+impl std::hash::Hasher for Fold {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        // Slices of integers arrive as their bytes: eight at a time.
+        let mut chunks = bytes.chunks_exact(8);
+        for c in &mut chunks {
+            let mut w = [0u8; 8];
+            w.copy_from_slice(c);
+            self.write_u64(u64::from_le_bytes(w));
+        }
+        for &b in chunks.remainder() {
+            self.write_u64(u64::from(b));
+        }
+    }
+    #[inline]
+    fn write_u64(&mut self, x: u64) {
+        let m = u128::from(self.0 ^ x) * 0x9E37_79B9_7F4A_7C15u128;
+        self.0 = (m as u64) ^ ((m >> 64) as u64);
+    }
+    #[inline]
+    fn write_u32(&mut self, x: u32) {
+        self.write_u64(u64::from(x));
+    }
+    #[inline]
+    fn write_usize(&mut self, x: usize) {
+        self.write_u64(x as u64);
+    }
+}
+
+type FastMap<K, V> = HashMap<K, V, Seeded>;
+
 /// A point of the arrangement.
 enum Pt {
     Explicit([f64; 3]),
@@ -111,9 +166,9 @@ fn lift(p: [f64; 2]) -> [f64; 3] {
 /// The exact points: input points welded by coordinates, crossings deduplicated.
 struct Store {
     pts: Vec<Pt>,
-    explicit: HashMap<[u64; 2], u32>,
+    explicit: FastMap<[u64; 2], u32>,
     /// Rounded coordinates → implicit points that round there.
-    implicit: HashMap<[u64; 2], Vec<u32>>,
+    implicit: FastMap<[u64; 2], Vec<u32>>,
 }
 
 impl Store {
@@ -264,10 +319,11 @@ pub fn boolean_2d(
     tree: &CsgTree,
 ) -> Result<Contours, BooleanError> {
     let k = operands.len();
+    let hasher = Seeded::new();
     let mut store = Store {
         pts: Vec::new(),
-        explicit: HashMap::new(),
-        implicit: HashMap::new(),
+        explicit: HashMap::with_hasher(hasher),
+        implicit: HashMap::with_hasher(hasher),
     };
     let mut segs: Vec<Seg> = Vec::new();
     for (op, l) in operands.iter().enumerate() {
@@ -327,7 +383,7 @@ pub fn boolean_2d(
     }
     // Pieces: each segment cut in order along it, merged by their ends, with the
     // multiplicity (per operand) of the direction low id → high id.
-    let mut edge_of: HashMap<(u32, u32), u32> = HashMap::new();
+    let mut edge_of: FastMap<(u32, u32), u32> = HashMap::with_hasher(hasher);
     let mut edges: Vec<(u32, u32)> = Vec::new();
     let mut mult: Vec<i32> = Vec::new();
     let mut support: Vec<u32> = Vec::new();
