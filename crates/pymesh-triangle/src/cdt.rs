@@ -199,25 +199,14 @@ fn crossing_point(a: P2, b: P2, c: P2, d: P2) -> P2 {
 pub fn split_edge_at(tri: &mut Tri, segs: &mut SegMap, t: u32, i: usize, q: P2) -> Option<u32> {
     let (u, w) = tri.edge(t, i);
     let nb = tri.n[t as usize][i];
-    let inside = |tri: &Tri, s: u32| {
-        !tri.is_ghost(s)
-            && (0..3).all(|k| {
-                let (x, y) = tri.edge(s, k);
-                orient(tri.p(x), tri.p(y), q) >= 0.0
-            })
-    };
     let j = tri.side_with(nb, w, u)?;
-    let (seed, side) = if inside(tri, t) {
-        (t, i)
-    } else if inside(tri, nb) {
-        (nb, j)
-    } else if tri.is_ghost(nb) {
-        // The rounded point fell just outside the hull: the ghost holds it.
-        (nb, j)
-    } else if tri.is_ghost(t) {
+    // Seed on the side the rounded point fell; the cavity check (every boundary edge
+    // strictly visible, a simple boundary) makes the fan valid even when the point is
+    // not inside the seed (beyond a sliver).
+    let (seed, side) = if orient(tri.p(u), tri.p(w), q) >= 0.0 {
         (t, i)
     } else {
-        return None;
+        (nb, j)
     };
     if q == tri.p(u) || q == tri.p(w) {
         return None;

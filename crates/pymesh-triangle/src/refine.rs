@@ -359,6 +359,7 @@ impl<'a> Refiner<'a> {
 
     /// Runs refinement to completion (or the Steiner budget).
     pub fn run(&mut self) {
+        self.tri.fence_outside = true;
         for t in 0..self.tri.v.len() as u32 {
             if !self.tri.alive(t) || self.tri.is_ghost(t) || !self.in_domain(t) {
                 continue;

@@ -70,6 +70,10 @@ pub struct Tri {
     pub hint: u32,
     /// Whether cavities must be checked against constrained edges (any exist).
     pub constrained: bool,
+    /// During refinement: cavities never grow into triangles outside the domain (but
+    /// the one across a split edge), so rounded split points on the boundary never
+    /// make slivers outside it.
+    pub fence_outside: bool,
     pub cav: Vec<u32>,
     pub bnd: Vec<Bnd>,
     stack: Vec<u32>,
@@ -325,7 +329,10 @@ impl Tri {
                     let is_forced = forced_pair
                         .is_some_and(|(a, b)| (a == t && b == nb) || (a == nb && b == t));
                     let blocked = self.is_cons(t, i) && !is_forced;
+                    let fenced =
+                        self.fence_outside && self.label[nb as usize] == OUTSIDE && !is_forced;
                     let grow = !blocked
+                        && !fenced
                         && !self.excluded.contains(&nb)
                         && (is_forced || self.in_conflict(nb, q));
                     if grow {
