@@ -63,6 +63,7 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('outer-hull', 'outer-hull', [CompletionResultType]::ParameterValue, 'The outer hull of a mesh (its outermost layer, or every layer), exactly')
             [CompletionResult]::new('cells', 'cells', [CompletionResultType]::ParameterValue, 'Partition space into the cells a mesh''s faces bound, with winding numbers')
             [CompletionResult]::new('offset', 'offset', [CompletionResultType]::ParameterValue, 'Offset a 2D region by a distance (round joins), through the exact 2D engine')
+            [CompletionResult]::new('triangulate', 'triangulate', [CompletionResultType]::ParameterValue, 'Mesh a 2D domain (PSLG, points, polylines, a mesh) with Triangle''s options, exactly')
             [CompletionResult]::new('minkowski', 'minkowski', [CompletionResultType]::ParameterValue, 'Minkowski sum of a closed mesh with a polyline, exactly')
             [CompletionResult]::new('completions', 'completions', [CompletionResultType]::ParameterValue, 'Print a shell completion script (generates completions/)')
             [CompletionResult]::new('man', 'man', [CompletionResultType]::ParameterValue, 'Write man pages into a directory (generates man/)')
@@ -1140,6 +1141,44 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('--version', '--version', [CompletionResultType]::ParameterName, 'Print version')
             break
         }
+        'pymesh;triangulate' {
+            [CompletionResult]::new('--min-angle', '--min-angle', [CompletionResultType]::ParameterName, 'Lower bound on triangle angles, degrees (0: no quality refinement)')
+            [CompletionResult]::new('--max-area', '--max-area', [CompletionResultType]::ParameterName, 'Maximum triangle area (default: unbounded)')
+            [CompletionResult]::new('--max-areas', '--max-areas', [CompletionResultType]::ParameterName, 'Per-triangle area bounds from this face attribute of an input mesh (<= 0: none)')
+            [CompletionResult]::new('--holes', '--holes', [CompletionResultType]::ParameterName, 'Hole seed points, as x y pairs (`--holes 0.5 0.5 2 2`)')
+            [CompletionResult]::new('--max-steiner', '--max-steiner', [CompletionResultType]::ParameterName, 'Maximum number of Steiner points (default: unbounded)')
+            [CompletionResult]::new('--max-num-steiner-points', '--max-num-steiner-points', [CompletionResultType]::ParameterName, 'Maximum number of Steiner points (default: unbounded)')
+            [CompletionResult]::new('--algorithm', '--algorithm', [CompletionResultType]::ParameterName, 'Triangle''s Delaunay algorithm (accepted for compatibility)')
+            [CompletionResult]::new('--verbosity', '--verbosity', [CompletionResultType]::ParameterName, 'PyMesh''s verbosity (0-4); the report says what happened, so it only adds -v output')
+            [CompletionResult]::new('--voronoi', '--voronoi', [CompletionResultType]::ParameterName, 'Also write the Voronoi diagram of the output vertices (.json, .wire or .obj)')
+            [CompletionResult]::new('--input-format', '--input-format', [CompletionResultType]::ParameterName, 'Input format (default: from the extension; for stdin, sniffed from the content)')
+            [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
+            [CompletionResult]::new('--output', '--output', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
+            [CompletionResult]::new('-f', '-f', [CompletionResultType]::ParameterName, 'Output format (default: from the output extension; required for stdout)')
+            [CompletionResult]::new('--format', '--format', [CompletionResultType]::ParameterName, 'Output format (default: from the output extension; required for stdout)')
+            [CompletionResult]::new('--quantization', '--quantization', [CompletionResultType]::ParameterName, 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)')
+            [CompletionResult]::new('--msh-version', '--msh-version', [CompletionResultType]::ParameterName, 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1')
+            [CompletionResult]::new('--report', '--report', [CompletionResultType]::ParameterName, 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)')
+            [CompletionResult]::new('-j', '-j', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
+            [CompletionResult]::new('--threads', '--threads', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
+            [CompletionResult]::new('--auto-hole-detection', '--auto-hole-detection', [CompletionResultType]::ParameterName, 'Holes from the winding numbers of the oriented segments (winding 0 = hole)')
+            [CompletionResult]::new('--keep-convex-hull', '--keep-convex-hull', [CompletionResultType]::ParameterName, 'Keep every triangle of the convex hull (the hull becomes a boundary)')
+            [CompletionResult]::new('--conforming-delaunay', '--conforming-delaunay', [CompletionResultType]::ParameterName, 'Conforming Delaunay: split segments until every triangle is Delaunay')
+            [CompletionResult]::new('--no-split-boundary', '--no-split-boundary', [CompletionResultType]::ParameterName, 'Never split segments on the domain''s boundary (the angle bound may then fail there)')
+            [CompletionResult]::new('--ascii', '--ascii', [CompletionResultType]::ParameterName, 'Write the text encoding of a format that has a binary one (PLY, STL)')
+            [CompletionResult]::new('--float', '--float', [CompletionResultType]::ParameterName, 'Write 32-bit floats instead of doubles')
+            [CompletionResult]::new('--pretty', '--pretty', [CompletionResultType]::ParameterName, 'Pretty-print the report')
+            [CompletionResult]::new('--timings', '--timings', [CompletionResultType]::ParameterName, 'Add timings (seconds) to the report; off by default so reports are reproducible')
+            [CompletionResult]::new('-q', '-q', [CompletionResultType]::ParameterName, 'Print less (no warnings, no progress, no check summary)')
+            [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Print less (no warnings, no progress, no check summary)')
+            [CompletionResult]::new('-v', '-v', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
+            [CompletionResult]::new('--verbose', '--verbose', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help')
+            [CompletionResult]::new('-V', '-V ', [CompletionResultType]::ParameterName, 'Print version')
+            [CompletionResult]::new('--version', '--version', [CompletionResultType]::ParameterName, 'Print version')
+            break
+        }
         'pymesh;minkowski' {
             [CompletionResult]::new('--input-format', '--input-format', [CompletionResultType]::ParameterName, 'Input format (default: from the extension; for stdin, sniffed from the content)')
             [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
@@ -1224,6 +1263,7 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('outer-hull', 'outer-hull', [CompletionResultType]::ParameterValue, 'The outer hull of a mesh (its outermost layer, or every layer), exactly')
             [CompletionResult]::new('cells', 'cells', [CompletionResultType]::ParameterValue, 'Partition space into the cells a mesh''s faces bound, with winding numbers')
             [CompletionResult]::new('offset', 'offset', [CompletionResultType]::ParameterValue, 'Offset a 2D region by a distance (round joins), through the exact 2D engine')
+            [CompletionResult]::new('triangulate', 'triangulate', [CompletionResultType]::ParameterValue, 'Mesh a 2D domain (PSLG, points, polylines, a mesh) with Triangle''s options, exactly')
             [CompletionResult]::new('minkowski', 'minkowski', [CompletionResultType]::ParameterValue, 'Minkowski sum of a closed mesh with a polyline, exactly')
             [CompletionResult]::new('completions', 'completions', [CompletionResultType]::ParameterValue, 'Print a shell completion script (generates completions/)')
             [CompletionResult]::new('man', 'man', [CompletionResultType]::ParameterValue, 'Write man pages into a directory (generates man/)')
@@ -1348,6 +1388,9 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             break
         }
         'pymesh;help;offset' {
+            break
+        }
+        'pymesh;help;triangulate' {
             break
         }
         'pymesh;help;minkowski' {

@@ -124,6 +124,9 @@ _pymesh() {
             pymesh,transform)
                 cmd="pymesh__subcmd__transform"
                 ;;
+            pymesh,triangulate)
+                cmd="pymesh__subcmd__triangulate"
+                ;;
             pymesh__subcmd__generate,box)
                 cmd="pymesh__subcmd__generate__subcmd__box"
                 ;;
@@ -274,6 +277,9 @@ _pymesh() {
             pymesh__subcmd__help,transform)
                 cmd="pymesh__subcmd__help__subcmd__transform"
                 ;;
+            pymesh__subcmd__help,triangulate)
+                cmd="pymesh__subcmd__help__subcmd__triangulate"
+                ;;
             pymesh__subcmd__help__subcmd__generate,box)
                 cmd="pymesh__subcmd__help__subcmd__generate__subcmd__box"
                 ;;
@@ -299,7 +305,7 @@ _pymesh() {
 
     case "${cmd}" in
         pymesh)
-            opts="-q -v -j -h -V --quiet --verbose --threads --help --version generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform collapse fix remesh remove-degenerated-triangles remove-obtuse-triangles split subdivide quad-to-tri hex-to-tet tet-to-hex self-intersections resolve-self-intersection boolean csg self-union outer-hull cells offset minkowski completions man help"
+            opts="-q -v -j -h -V --quiet --verbose --threads --help --version generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform collapse fix remesh remove-degenerated-triangles remove-obtuse-triangles split subdivide quad-to-tri hex-to-tet tet-to-hex self-intersections resolve-self-intersection boolean csg self-union outer-hull cells offset triangulate minkowski completions man help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 1 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -1345,7 +1351,7 @@ _pymesh() {
             return 0
             ;;
         pymesh__subcmd__help)
-            opts="generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform collapse fix remesh remove-degenerated-triangles remove-obtuse-triangles split subdivide quad-to-tri hex-to-tet tet-to-hex self-intersections resolve-self-intersection boolean csg self-union outer-hull cells offset minkowski completions man help"
+            opts="generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform collapse fix remesh remove-degenerated-triangles remove-obtuse-triangles split subdivide quad-to-tri hex-to-tet tet-to-hex self-intersections resolve-self-intersection boolean csg self-union outer-hull cells offset triangulate minkowski completions man help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -1933,6 +1939,20 @@ _pymesh() {
             return 0
             ;;
         pymesh__subcmd__help__subcmd__transform)
+            opts=""
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        pymesh__subcmd__help__subcmd__triangulate)
             opts=""
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
@@ -3282,6 +3302,96 @@ _pymesh() {
                     return 0
                     ;;
                 --translate)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --input-format)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --output)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -o)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --format)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -f)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --quantization)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --msh-version)
+                    COMPREPLY=($(compgen -W "2.2 4.1" -- "${cur}"))
+                    return 0
+                    ;;
+                --report)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --threads)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -j)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        pymesh__subcmd__triangulate)
+            opts="-o -f -q -v -j -h -V --min-angle --max-area --max-areas --holes --auto-hole-detection --keep-convex-hull --conforming-delaunay --no-split-boundary --max-num-steiner-points --max-steiner --algorithm --verbosity --voronoi --input-format --output --format --ascii --float --quantization --msh-version --report --pretty --timings --quiet --verbose --threads --help --version"
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                --min-angle)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --max-area)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --max-areas)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --holes)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --max-steiner)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --max-num-steiner-points)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --algorithm)
+                    COMPREPLY=($(compgen -W "divide-and-conquer sweepline incremental" -- "${cur}"))
+                    return 0
+                    ;;
+                --verbosity)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --voronoi)
                     COMPREPLY=($(compgen -f "${cur}"))
                     return 0
                     ;;

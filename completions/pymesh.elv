@@ -60,6 +60,7 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand outer-hull 'The outer hull of a mesh (its outermost layer, or every layer), exactly'
             cand cells 'Partition space into the cells a mesh''s faces bound, with winding numbers'
             cand offset 'Offset a 2D region by a distance (round joins), through the exact 2D engine'
+            cand triangulate 'Mesh a 2D domain (PSLG, points, polylines, a mesh) with Triangle''s options, exactly'
             cand minkowski 'Minkowski sum of a closed mesh with a polyline, exactly'
             cand completions 'Print a shell completion script (generates completions/)'
             cand man 'Write man pages into a directory (generates man/)'
@@ -1090,6 +1091,43 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand -V 'Print version'
             cand --version 'Print version'
         }
+        &'pymesh;triangulate'= {
+            cand --min-angle 'Lower bound on triangle angles, degrees (0: no quality refinement)'
+            cand --max-area 'Maximum triangle area (default: unbounded)'
+            cand --max-areas 'Per-triangle area bounds from this face attribute of an input mesh (<= 0: none)'
+            cand --holes 'Hole seed points, as x y pairs (`--holes 0.5 0.5 2 2`)'
+            cand --max-steiner 'Maximum number of Steiner points (default: unbounded)'
+            cand --max-num-steiner-points 'Maximum number of Steiner points (default: unbounded)'
+            cand --algorithm 'Triangle''s Delaunay algorithm (accepted for compatibility)'
+            cand --verbosity 'PyMesh''s verbosity (0-4); the report says what happened, so it only adds -v output'
+            cand --voronoi 'Also write the Voronoi diagram of the output vertices (.json, .wire or .obj)'
+            cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
+            cand -o 'Output file, `-` for stdout. Written atomically'
+            cand --output 'Output file, `-` for stdout. Written atomically'
+            cand -f 'Output format (default: from the output extension; required for stdout)'
+            cand --format 'Output format (default: from the output extension; required for stdout)'
+            cand --quantization 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)'
+            cand --msh-version 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1'
+            cand --report 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)'
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --auto-hole-detection 'Holes from the winding numbers of the oriented segments (winding 0 = hole)'
+            cand --keep-convex-hull 'Keep every triangle of the convex hull (the hull becomes a boundary)'
+            cand --conforming-delaunay 'Conforming Delaunay: split segments until every triangle is Delaunay'
+            cand --no-split-boundary 'Never split segments on the domain''s boundary (the angle bound may then fail there)'
+            cand --ascii 'Write the text encoding of a format that has a binary one (PLY, STL)'
+            cand --float 'Write 32-bit floats instead of doubles'
+            cand --pretty 'Pretty-print the report'
+            cand --timings 'Add timings (seconds) to the report; off by default so reports are reproducible'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help'
+            cand --help 'Print help'
+            cand -V 'Print version'
+            cand --version 'Print version'
+        }
         &'pymesh;minkowski'= {
             cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
             cand -o 'Output file, `-` for stdout. Written atomically'
@@ -1171,6 +1209,7 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand outer-hull 'The outer hull of a mesh (its outermost layer, or every layer), exactly'
             cand cells 'Partition space into the cells a mesh''s faces bound, with winding numbers'
             cand offset 'Offset a 2D region by a distance (round joins), through the exact 2D engine'
+            cand triangulate 'Mesh a 2D domain (PSLG, points, polylines, a mesh) with Triangle''s options, exactly'
             cand minkowski 'Minkowski sum of a closed mesh with a polyline, exactly'
             cand completions 'Print a shell completion script (generates completions/)'
             cand man 'Write man pages into a directory (generates man/)'
@@ -1257,6 +1296,8 @@ set edit:completion:arg-completer[pymesh] = {|@words|
         &'pymesh;help;cells'= {
         }
         &'pymesh;help;offset'= {
+        }
+        &'pymesh;help;triangulate'= {
         }
         &'pymesh;help;minkowski'= {
         }

@@ -7,6 +7,7 @@ use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum};
 
 use crate::cli_boolean as cb;
 use crate::cli_cleanup as cc;
+use crate::cli_triangle as ct;
 
 const ABOUT: &str = "PyMesh's geometry-processing toolkit in one binary: mesh files in and out, \
 a JSON report per command.";
@@ -149,6 +150,9 @@ pub enum Command {
     /// Offset a 2D region by a distance (round joins), through the exact 2D engine.
     #[command(after_help = cb::OFFSET_AFTER)]
     Offset(cb::OffsetArgs),
+    /// Mesh a 2D domain (PSLG, points, polylines, a mesh) with Triangle's options, exactly.
+    #[command(after_help = ct::TRIANGULATE_AFTER, allow_negative_numbers = true)]
+    Triangulate(ct::TriangulateArgs),
     /// Minkowski sum of a closed mesh with a polyline, exactly.
     #[command(after_help = cb::MINKOWSKI_AFTER)]
     Minkowski(cb::MinkowskiArgs),

@@ -11,6 +11,7 @@ mod highlight;
 mod info;
 mod planar;
 mod solid;
+mod triangulate;
 
 use anyhow::{Context, Result};
 
@@ -48,6 +49,7 @@ pub fn run(cli: Cli) -> Result<Status> {
         Command::Cells(args) => solid::cells(g, args),
         Command::Minkowski(args) => solid::minkowski(g, args),
         Command::Offset(args) => planar::offset(g, args),
+        Command::Triangulate(args) => triangulate::run(g, args),
         Command::Submesh(args) => cleanup::submesh(g, args),
         Command::TetBoundary(args) => cleanup::tet_boundary(g, args),
         Command::Transform(args) => cleanup::transform(g, args),

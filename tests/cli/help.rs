@@ -44,6 +44,7 @@ const COMMANDS: &[&[&str]] = &[
     &["cells"],
     &["minkowski"],
     &["offset"],
+    &["triangulate"],
     &["completions"],
     &["man"],
 ];

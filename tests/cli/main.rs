@@ -16,3 +16,4 @@ mod planar;
 mod quality;
 mod roundtrip;
 mod solid;
+mod triangulate;

@@ -1,0 +1,97 @@
+//! Arguments of the 2D meshing commands (`triangulate`).
+
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+
+use crate::cli::{InputFormat, OutputArgs};
+
+pub const TRIANGULATE_AFTER: &str = "\
+Meshes a 2D domain with PyMesh's `triangle` options (a clean-room kernel, not Shewchuk's
+Triangle). INPUT is a .poly PSLG (points, segments, holes, regional attributes and area
+bounds), a point set (.node without .ele, .dmat of n×2 or n×3, a mesh without faces), a
+.wire (its edges become segments), or a 2D / planar 3D mesh: its triangles are refined
+(the boundary is kept, the region it covers is the domain; with --max-areas every input
+edge is kept and each input triangle gets its own bound).
+
+Guarantees: every input segment is a union of output edges (split only when splitting is
+allowed); holes are empty; every decision is an exact predicate; refinement always ends
+(concentric-shell splitting at small input angles, Shewchuk's and Miller-Pav-Walkington's
+rules for the triangles there, a Steiner budget last). The measured minimum angle is at
+least --min-angle for any bound up to 20.7 degrees, except in triangles at input angles
+under 60 degrees (counted: num_small_angle_skips; listed: small_input_angles); 30-33 degrees
+work on typical inputs. Points alone are meshed over their convex hull.
+
+Output attributes: `region` (face: the regional attribute) when the input has regions,
+`vertex_marker` and `face_edge_marker` (face x 3, side k = edge (f[k], f[k+1])) when it has
+boundary markers. --voronoi writes the Voronoi diagram of the output vertices: .json
+(voronoi_vertices, voronoi_edges with -1 for the far end of an infinite ray, as PyMesh,
+ray_directions) or .wire/.obj (finite edges only).
+Report: num_vertices, num_faces, num_steiner_points, num_segment_splits, min_angle (achieved),
+num_triangles_below_min_angle, num_small_angle_skips, small_input_angles, num_holes_removed,
+num_regions_applied, num_segment_crossings, num_duplicated_points, steiner_cap_reached.
+
+Examples:
+  pymesh triangulate A.poly -o A.ply --min-angle 30 --report -
+  pymesh triangulate square_circle_hole.poly -o mesh.msh --max-area 0.05
+  pymesh triangulate outline.wire -o fill.obj --auto-hole-detection
+  pymesh triangulate points.dmat -o delaunay.ply --min-angle 0 --voronoi cells.json
+  pymesh triangulate part.ply -o finer.ply --max-area 0.001 --no-split-boundary";
+
+/// Triangle's Delaunay algorithms (accepted for compatibility; one kernel serves all).
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum AlgorithmArg {
+    DivideAndConquer,
+    Sweepline,
+    Incremental,
+}
+
+/// Options of `triangulate`.
+#[derive(Debug, Args)]
+pub struct TriangulateArgs {
+    /// The domain (`-` = stdin).
+    #[arg(value_name = "INPUT")]
+    pub input: PathBuf,
+    /// Lower bound on triangle angles, degrees (0: no quality refinement).
+    #[arg(long, default_value_t = 20.0, value_name = "DEGREES")]
+    pub min_angle: f64,
+    /// Maximum triangle area (default: unbounded).
+    #[arg(long, value_name = "AREA")]
+    pub max_area: Option<f64>,
+    /// Per-triangle area bounds from this face attribute of an input mesh (<= 0: none).
+    #[arg(long, value_name = "ATTR")]
+    pub max_areas: Option<String>,
+    /// Hole seed points, as x y pairs (`--holes 0.5 0.5 2 2`).
+    #[arg(long, num_args = 2.., value_name = "X Y", allow_negative_numbers = true)]
+    pub holes: Vec<f64>,
+    /// Holes from the winding numbers of the oriented segments (winding 0 = hole).
+    #[arg(long)]
+    pub auto_hole_detection: bool,
+    /// Keep every triangle of the convex hull (the hull becomes a boundary).
+    #[arg(long)]
+    pub keep_convex_hull: bool,
+    /// Conforming Delaunay: split segments until every triangle is Delaunay.
+    #[arg(long)]
+    pub conforming_delaunay: bool,
+    /// Never split segments on the domain's boundary (the angle bound may then fail there).
+    #[arg(long)]
+    pub no_split_boundary: bool,
+    /// Maximum number of Steiner points (default: unbounded).
+    #[arg(long, visible_alias = "max-num-steiner-points", value_name = "N")]
+    pub max_steiner: Option<usize>,
+    /// Triangle's Delaunay algorithm (accepted for compatibility).
+    #[arg(long, value_enum, default_value = "divide-and-conquer")]
+    pub algorithm: AlgorithmArg,
+    /// PyMesh's verbosity (0-4); the report says what happened, so it only adds -v output.
+    #[arg(long, default_value_t = 0, value_name = "LEVEL")]
+    pub verbosity: u8,
+    /// Also write the Voronoi diagram of the output vertices (.json, .wire or .obj).
+    #[arg(long, value_name = "PATH")]
+    pub voronoi: Option<PathBuf>,
+    /// Input format override.
+    #[command(flatten)]
+    pub format: InputFormat,
+    /// Output.
+    #[command(flatten)]
+    pub out: OutputArgs,
+}
