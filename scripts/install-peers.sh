@@ -30,6 +30,7 @@ manifold3d==3.5.5
 scipy==1.17.1
 pyclipper==1.4.0
 shapely==2.2.0
+triangle==20250106
 rich==15.0.0
 markdown-it-py==4.3.0
 mdurl==0.1.2
@@ -44,7 +45,7 @@ vpy="$venv/bin/python"
 log() { printf 'install-peers: %s\n' "$*" >&2; }
 
 imports_ok() {
-    "$vpy" -c 'import numpy, meshio, trimesh, pymeshlab, igl, manifold3d, scipy, pyclipper, shapely' >/dev/null 2>&1
+    "$vpy" -c 'import numpy, meshio, trimesh, pymeshlab, igl, manifold3d, scipy, pyclipper, shapely, triangle' >/dev/null 2>&1
 }
 
 if [[ -x "$vpy" && -f "$marker" && "$(cat "$marker")" == "$want_hash" ]] && imports_ok; then
@@ -65,13 +66,13 @@ reqs="$(mktemp)"
 trap 'rm -f "$reqs"' EXIT
 printf '%s\n' "$pins" >"$reqs"
 
-log "installing pinned peers (numpy, meshio, trimesh, pymeshlab, libigl, manifold3d, scipy, pyclipper, shapely) ..."
+log "installing pinned peers (numpy, meshio, trimesh, pymeshlab, libigl, manifold3d, scipy, pyclipper, shapely, triangle) ..."
 "$vpy" -m pip install --quiet --disable-pip-version-check --no-input -r "$reqs" >&2
 
-if ! "$vpy" -c 'import numpy, meshio, trimesh, pymeshlab, igl, manifold3d, scipy, pyclipper, shapely; pymeshlab.MeshSet(); manifold3d.Manifold.cube()' >&2; then
+if ! "$vpy" -c 'import numpy, meshio, trimesh, pymeshlab, igl, manifold3d, scipy, pyclipper, shapely, triangle; pymeshlab.MeshSet(); manifold3d.Manifold.cube()' >&2; then
     log "error: the peers were installed but do not import"
     exit 2
 fi
 printf '%s\n' "$want_hash" >"$marker"
-log "ok: $("$vpy" -c 'import importlib.metadata as m; print(", ".join(n + " " + m.version(n) for n in ("numpy", "meshio", "trimesh", "pymeshlab", "libigl", "manifold3d", "scipy", "pyclipper", "shapely")))' 2>/dev/null)"
+log "ok: $("$vpy" -c 'import importlib.metadata as m; print(", ".join(n + " " + m.version(n) for n in ("numpy", "meshio", "trimesh", "pymeshlab", "libigl", "manifold3d", "scipy", "pyclipper", "shapely", "triangle")))' 2>/dev/null)"
 printf '%s\n' "$vpy"
