@@ -1797,6 +1797,148 @@ register(Workload(
 ))
 
 
+# --- triangle/* (issue 8): Delaunay, CDT, quality refinement ---------------------------------------
+TRI_POINTS = 1_000_000
+TRI_SEGMENTS = 100_000
+TRI_REFINE_AREA = 0.8 * math.pi / 1e6   # unit disk: ~1.9M triangles
+
+
+def _tri_write_poly(path, P, S, H):
+    with open(path, "w") as fh:
+        fh.write("%d 2 0 0\n" % len(P))
+        fh.write("".join("%d %r %r\n" % (i + 1, float(x), float(y)) for i, (x, y) in enumerate(P)))
+        fh.write("%d 0\n" % len(S))
+        fh.write("".join("%d %d %d\n" % (i + 1, a + 1, b + 1) for i, (a, b) in enumerate(S)))
+        fh.write("%d\n" % len(H))
+        fh.write("".join("%d %r %r\n" % (i + 1, x, y) for i, (x, y) in enumerate(H)))
+
+
+def _prep_tri_points():
+    import numpy as np
+    P = np.random.default_rng(8).random((TRI_POINTS, 2))
+    path = workdir("tri_points_1M.node")
+    if not os.path.exists(path):
+        with open(path, "w") as fh:
+            fh.write("%d 2 0 0\n" % len(P))
+            fh.write("".join("%d %r %r\n" % (i + 1, float(x), float(y)) for i, (x, y) in enumerate(P)))
+    return {"size": "1M uniform points", "path": path, "P": P, "out": workdir("tri_delaunay.ply"),
+            "elems": 2 * TRI_POINTS, "report": workdir("tri_delaunay.json")}
+
+
+def _prep_tri_cdt():
+    import numpy as np
+    holes = [(-0.4, -0.4), (0.4, -0.4), (0.4, 0.4), (-0.4, 0.4)]
+    n_hole = 5_000
+    n_out = TRI_SEGMENTS - len(holes) * n_hole
+    t = np.linspace(0, 2 * np.pi, n_out, endpoint=False)
+    r = 1.0 + 0.02 * np.sin(397 * t)
+    pts = [np.column_stack([r * np.cos(t), r * np.sin(t)])]
+    segs = [(i, (i + 1) % n_out) for i in range(n_out)]
+    th = np.linspace(0, 2 * np.pi, n_hole, endpoint=False)[::-1]
+    for k, (cx, cy) in enumerate(holes):
+        base = n_out + k * n_hole
+        pts.append(np.column_stack([cx + 0.2 * np.cos(th), cy + 0.2 * np.sin(th)]))
+        segs += [(base + i, base + (i + 1) % n_hole) for i in range(n_hole)]
+    P, S = np.vstack(pts), np.array(segs)
+    path = workdir("tri_cdt_100k.poly")
+    if not os.path.exists(path):
+        _tri_write_poly(path, P, S, holes)
+    return {"size": "100k-segment polygon, 4 holes", "path": path, "P": P, "S": S, "H": np.array(holes),
+            "out": workdir("tri_cdt.ply"), "report": workdir("tri_cdt.json")}
+
+
+def _prep_tri_disk(angle):
+    def prep():
+        import numpy as np
+        t = np.linspace(0, 2 * np.pi, 256, endpoint=False)
+        P = np.column_stack([np.cos(t), np.sin(t)])
+        S = np.array([(i, (i + 1) % 256) for i in range(256)])
+        path = workdir("tri_disk.poly")
+        if not os.path.exists(path):
+            _tri_write_poly(path, P, S, [])
+        return {"size": "unit disk, %g°, area ≤ %.2e" % (angle, TRI_REFINE_AREA), "path": path, "P": P,
+                "S": S, "angle": angle, "out": workdir("tri_refine%d.ply" % angle), "elems": 1_900_000,
+                "report": workdir("tri_refine%d.json" % angle)}
+    return prep
+
+
+def _tri_report_info(p):
+    with open(p["report"]) as fh:
+        r = json.load(fh)
+    p.setdefault("info", []).append("pymesh: %d triangles, %d Steiner points, min angle %.2f°"
+                                    % (r["num_faces"], r["num_steiner_points"], r["min_angle"]))
+    if "angle" in p and r["min_angle"] < p["angle"]:
+        return "min angle %.3f below %g" % (r["min_angle"], p["angle"])
+    return None
+
+
+def _triangle_delaunay(p):
+    import triangle as tr
+    return tr.triangulate({"vertices": p["P"]}, "Q")
+
+
+def _scipy_delaunay(p):
+    from scipy.spatial import Delaunay
+    return Delaunay(p["P"])
+
+
+def _triangle_cdt(p):
+    import triangle as tr
+    return tr.triangulate({"vertices": p["P"], "segments": p["S"], "holes": p["H"]}, "pQ")
+
+
+def _triangle_refine(p):
+    import triangle as tr
+    return tr.triangulate({"vertices": p["P"], "segments": p["S"]}, "pq%ga%.12fQ" % (p["angle"], TRI_REFINE_AREA))
+
+
+def _tri_argv(extra):
+    return lambda p: ["triangulate", p["path"], "-o", p["out"], "--report", p["report"], "--timings"] + extra(p)
+
+
+register(Workload(
+    name="triangle/delaunay-1M",
+    prepare=_prep_tri_points,
+    pymesh=_tri_argv(lambda p: ["--min-angle", "0"]),
+    peers={"triangle": _triangle_delaunay, "scipy": _scipy_delaunay},
+    report_time="compute",
+    elem_rate="tri",
+    quick=False,
+    note="Delaunay of 1M uniform points. pymesh: triangulate points.node --min-angle 0, its report's "
+         "compute time (read and write excluded); triangle: triangulate(vertices, 'Q'); scipy: "
+         "spatial.Delaunay (qhull). Target (issue 8): ≤ 0.6 × Triangle's time",
+    verify=_tri_report_info,
+))
+
+register(Workload(
+    name="triangle/cdt-100k",
+    prepare=_prep_tri_cdt,
+    pymesh=_tri_argv(lambda p: ["--min-angle", "0"]),
+    peers={"triangle": _triangle_cdt},
+    report_time="compute",
+    quick=False,
+    note="constrained Delaunay of a wavy 80k-vertex polygon with four 5k-vertex circular holes "
+         "(seeds). pymesh: triangulate .poly --min-angle 0 (compute time); triangle: 'pQ' with "
+         "holes. Target (issue 8): ≤ Triangle's time",
+    verify=_tri_report_info,
+))
+
+for _angle in (20, 30):
+    register(Workload(
+        name="triangle/refine-%d" % _angle,
+        prepare=_prep_tri_disk(_angle),
+        pymesh=_tri_argv(lambda p: ["--min-angle", str(p["angle"]), "--max-area", repr(TRI_REFINE_AREA)]),
+        peers={"triangle": _triangle_refine},
+        report_time="compute",
+        elem_rate="tri",
+        quick=False,
+        note="quality refinement of the unit disk (256-gon) to ~1.9M triangles. pymesh: triangulate "
+             "--min-angle A --max-area a (compute time); triangle: 'pqAaaQ'. Target (issue 8): "
+             "≥ 1 M tri/s at 30°",
+        verify=_tri_report_info,
+    ))
+
+
 # --- selfintersect/detect-icosphere-r8 ------------------------------------------------------------
 def _prep_detect():
     path = icosphere_file(8)
