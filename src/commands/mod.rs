@@ -12,6 +12,7 @@ mod hull;
 mod info;
 mod planar;
 mod solid;
+mod triangulate;
 
 use anyhow::{Context, Result};
 
@@ -50,6 +51,7 @@ pub fn run(cli: Cli) -> Result<Status> {
         Command::Minkowski(args) => solid::minkowski(g, args),
         Command::Offset(args) => planar::offset(g, args),
         Command::Hull(args) => hull::run(g, args),
+        Command::Triangulate(args) => triangulate::run(g, args),
         Command::Submesh(args) => cleanup::submesh(g, args),
         Command::TetBoundary(args) => cleanup::tet_boundary(g, args),
         Command::Transform(args) => cleanup::transform(g, args),

@@ -45,6 +45,7 @@ const COMMANDS: &[&[&str]] = &[
     &["minkowski"],
     &["offset"],
     &["hull"],
+    &["triangulate"],
     &["completions"],
     &["man"],
 ];

@@ -17,3 +17,4 @@ mod planar;
 mod quality;
 mod roundtrip;
 mod solid;
+mod triangulate;
