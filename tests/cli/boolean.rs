@@ -4,10 +4,9 @@
 
 use std::path::{Path, PathBuf};
 
-use pymesh_core::Mesh;
 use serde_json::Value;
 
-use crate::common::{corpus, info, ok, pymesh, read, report, s, tmp};
+use crate::common::{corpus, info, ok, pymesh, read, report, s, tmp, volume};
 
 fn cube(dir: &Path, name: &str, lo: [f64; 3], hi: [f64; 3]) -> PathBuf {
     let p = dir.join(name);
@@ -19,23 +18,6 @@ fn cube(dir: &Path, name: &str, lo: [f64; 3], hi: [f64; 3]) -> PathBuf {
     args.extend(["-o", s(&p)]);
     ok(&args);
     p
-}
-
-/// Signed volume of a closed triangle mesh.
-fn volume(m: &Mesh) -> f64 {
-    m.faces
-        .chunks(3)
-        .map(|f| {
-            let p = |i: usize| {
-                let v = f[i] as usize * 3;
-                [m.vertices[v], m.vertices[v + 1], m.vertices[v + 2]]
-            };
-            let (a, b, c) = (p(0), p(1), p(2));
-            (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
-                + a[2] * (b[0] * c[1] - b[1] * c[0]))
-                / 6.0
-        })
-        .sum()
 }
 
 /// A boolean output is a valid solid: closed, manifold, oriented, and our exact

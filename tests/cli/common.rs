@@ -88,3 +88,20 @@ pub fn tmp() -> tempfile::TempDir {
 pub fn s(p: &Path) -> &str {
     p.to_str().unwrap()
 }
+
+/// Signed volume of a closed triangle mesh.
+pub fn volume(m: &pymesh_core::Mesh) -> f64 {
+    m.faces
+        .chunks(3)
+        .map(|f| {
+            let p = |i: usize| {
+                let v = f[i] as usize * 3;
+                [m.vertices[v], m.vertices[v + 1], m.vertices[v + 2]]
+            };
+            let (a, b, c) = (p(0), p(1), p(2));
+            (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+                + a[2] * (b[0] * c[1] - b[1] * c[0]))
+                / 6.0
+        })
+        .sum()
+}

@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::common::{info, ok, pymesh, read, report, s, tmp};
+use crate::common::{info, ok, pymesh, read, report, s, tmp, volume};
 
 fn sphere(dir: &Path, name: &str, r: f64, c: [f64; 3], order: u32) -> PathBuf {
     let p = dir.join(name);
@@ -23,22 +23,6 @@ fn sphere(dir: &Path, name: &str, r: f64, c: [f64; 3], order: u32) -> PathBuf {
         s(&p),
     ]);
     p
-}
-
-fn volume(m: &pymesh_core::Mesh) -> f64 {
-    m.faces
-        .chunks(3)
-        .map(|f| {
-            let p = |i: usize| {
-                let v = f[i] as usize * 3;
-                [m.vertices[v], m.vertices[v + 1], m.vertices[v + 2]]
-            };
-            let (a, b, c) = (p(0), p(1), p(2));
-            (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
-                + a[2] * (b[0] * c[1] - b[1] * c[0]))
-                / 6.0
-        })
-        .sum()
 }
 
 #[test]

@@ -270,15 +270,6 @@ fn sort_about_edge(
     Ok(())
 }
 
-/// Fixed, irregular directions for the nesting segments (as in [`crate::winding`]).
-fn direction(k: usize) -> [f64; 3] {
-    let g = 0.618_033_988_749_894_9_f64;
-    let a = (k as f64 + 1.7) * g * std::f64::consts::TAU;
-    let z = 1.0 - 2.0 * ((k as f64 * g + 0.211_7) % 1.0);
-    let r = (1.0 - z * z).max(0.0).sqrt();
-    [r * a.cos(), r * a.sin(), z]
-}
-
 /// A face crossed by a nesting segment `c → q`: its group, the sign of `q` against its
 /// plane, and the crossing parameter `t = A / B` in both number types.
 struct Crossing {
@@ -341,7 +332,7 @@ fn nest(
         let own = t.map(|v| pts.get(v));
         let mut done = false;
         'rays: for k in 0..64 {
-            let d = direction(k);
+            let d = crate::winding::direction(k);
             let q = [0, 1, 2].map(|i| cf[i] + d[i] * reach);
             let qref = PointRef::Explicit(q);
             let s = orient3d(own[0], own[1], own[2], qref);

@@ -35,7 +35,7 @@ pub struct Labels {
 }
 
 /// Fixed, irregular ray directions (tried in turn when a ray is degenerate).
-fn direction(k: usize) -> [f64; 3] {
+pub(crate) fn direction(k: usize) -> [f64; 3] {
     let g = 0.618_033_988_749_894_9_f64;
     let a = (k as f64 + 1.0) * g * std::f64::consts::TAU;
     let z = 1.0 - 2.0 * ((k as f64 * g + 0.377_123) % 1.0);
