@@ -100,6 +100,9 @@ _pymesh() {
             pymesh,resolve-self-intersection)
                 cmd="pymesh__subcmd__resolve__subcmd__self__subcmd__intersection"
                 ;;
+            pymesh,retriangulate)
+                cmd="pymesh__subcmd__retriangulate"
+                ;;
             pymesh,self-intersections)
                 cmd="pymesh__subcmd__self__subcmd__intersections"
                 ;;
@@ -256,6 +259,9 @@ _pymesh() {
             pymesh__subcmd__help,resolve-self-intersection)
                 cmd="pymesh__subcmd__help__subcmd__resolve__subcmd__self__subcmd__intersection"
                 ;;
+            pymesh__subcmd__help,retriangulate)
+                cmd="pymesh__subcmd__help__subcmd__retriangulate"
+                ;;
             pymesh__subcmd__help,self-intersections)
                 cmd="pymesh__subcmd__help__subcmd__self__subcmd__intersections"
                 ;;
@@ -311,7 +317,7 @@ _pymesh() {
 
     case "${cmd}" in
         pymesh)
-            opts="-q -v -j -h -V --quiet --verbose --threads --help --version generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform collapse fix remesh remove-degenerated-triangles remove-obtuse-triangles split subdivide quad-to-tri hex-to-tet tet-to-hex self-intersections resolve-self-intersection boolean csg self-union outer-hull cells offset triangulate minkowski hull completions man help"
+            opts="-q -v -j -h -V --quiet --verbose --threads --help --version generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform collapse fix remesh remove-degenerated-triangles remove-obtuse-triangles split subdivide quad-to-tri hex-to-tet tet-to-hex self-intersections resolve-self-intersection boolean csg self-union outer-hull cells offset triangulate retriangulate minkowski hull completions man help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 1 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -1357,7 +1363,7 @@ _pymesh() {
             return 0
             ;;
         pymesh__subcmd__help)
-            opts="generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform collapse fix remesh remove-degenerated-triangles remove-obtuse-triangles split subdivide quad-to-tri hex-to-tet tet-to-hex self-intersections resolve-self-intersection boolean csg self-union outer-hull cells offset triangulate minkowski hull completions man help"
+            opts="generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform collapse fix remesh remove-degenerated-triangles remove-obtuse-triangles split subdivide quad-to-tri hex-to-tet tet-to-hex self-intersections resolve-self-intersection boolean csg self-union outer-hull cells offset triangulate retriangulate minkowski hull completions man help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -1833,6 +1839,20 @@ _pymesh() {
             return 0
             ;;
         pymesh__subcmd__help__subcmd__resolve__subcmd__self__subcmd__intersection)
+            opts=""
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        pymesh__subcmd__help__subcmd__retriangulate)
             opts=""
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
@@ -2865,6 +2885,72 @@ _pymesh() {
                 return 0
             fi
             case "${prev}" in
+                --input-format)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --output)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -o)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --format)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -f)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --quantization)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --msh-version)
+                    COMPREPLY=($(compgen -W "2.2 4.1" -- "${cur}"))
+                    return 0
+                    ;;
+                --report)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --threads)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -j)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        pymesh__subcmd__retriangulate)
+            opts="-a -o -f -q -v -j -h -V --max-area --min-angle --no-split-boundary --no-steiner-points --input-format --output --format --ascii --float --quantization --msh-version --report --pretty --timings --quiet --verbose --threads --help --version"
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                --max-area)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -a)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --min-angle)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
                 --input-format)
                     COMPREPLY=($(compgen -f "${cur}"))
                     return 0

@@ -153,6 +153,9 @@ pub enum Command {
     /// Mesh a 2D domain (PSLG, points, polylines, a mesh) with Triangle's options, exactly.
     #[command(after_help = ct::TRIANGULATE_AFTER, allow_negative_numbers = true)]
     Triangulate(ct::TriangulateArgs),
+    /// Refine a planar triangle mesh under an area bound (PyMesh's retriangulate.py).
+    #[command(after_help = ct::RETRIANGULATE_AFTER)]
+    Retriangulate(ct::RetriangulateArgs),
     /// Minkowski sum of a closed mesh with a polyline, exactly.
     #[command(after_help = cb::MINKOWSKI_AFTER)]
     Minkowski(cb::MinkowskiArgs),

@@ -95,3 +95,40 @@ pub struct TriangulateArgs {
     #[command(flatten)]
     pub out: OutputArgs,
 }
+
+pub const RETRIANGULATE_AFTER: &str = "\
+Retriangulates a planar mesh (PyMesh's retriangulate.py): the mesh's triangles (a 2D mesh,
+or a 3D mesh whose vertices lie exactly in one plane, returned in that plane) are refined
+until none is larger than --max-area, with triangulate's exact kernel; the boundary is
+kept (split only where --no-split-boundary allows), the area covered does not change.
+Report as triangulate's.
+
+Examples:
+  pymesh retriangulate plate.ply -o fine.ply --max-area 0.01
+  pymesh retriangulate face.obj -o fine.obj -a 0.5 --no-split-boundary --no-steiner-points";
+
+/// Options of `retriangulate`.
+#[derive(Debug, Args)]
+pub struct RetriangulateArgs {
+    /// The planar triangle mesh (`-` = stdin).
+    #[arg(value_name = "MESH")]
+    pub input: PathBuf,
+    /// Largest triangle area.
+    #[arg(long, short = 'a', value_name = "AREA")]
+    pub max_area: f64,
+    /// Lower bound on triangle angles, degrees (0: no quality refinement).
+    #[arg(long, default_value_t = 20.0, value_name = "DEGREES")]
+    pub min_angle: f64,
+    /// Never split the boundary's segments.
+    #[arg(long)]
+    pub no_split_boundary: bool,
+    /// Add no Steiner points (only the mesh's own vertices are used).
+    #[arg(long)]
+    pub no_steiner_points: bool,
+    /// Input format override.
+    #[command(flatten)]
+    pub format: InputFormat,
+    /// Output.
+    #[command(flatten)]
+    pub out: OutputArgs,
+}

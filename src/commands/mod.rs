@@ -52,6 +52,7 @@ pub fn run(cli: Cli) -> Result<Status> {
         Command::Offset(args) => planar::offset(g, args),
         Command::Hull(args) => hull::run(g, args),
         Command::Triangulate(args) => triangulate::run(g, args),
+        Command::Retriangulate(args) => triangulate::retriangulate(g, args),
         Command::Submesh(args) => cleanup::submesh(g, args),
         Command::TetBoundary(args) => cleanup::tet_boundary(g, args),
         Command::Transform(args) => cleanup::transform(g, args),

@@ -11,7 +11,7 @@ use serde_json::{Map, Value, json};
 
 use crate::Status;
 use crate::cli::Global;
-use crate::cli_triangle::{AlgorithmArg, TriangulateArgs};
+use crate::cli_triangle::{AlgorithmArg, RetriangulateArgs, TriangulateArgs};
 use crate::io_plan::{LoadedData, OutputPlan, kind_name, read_data, write_atomically};
 use crate::report::{envelope, output_entry, read_entry, write_report};
 
@@ -238,8 +238,42 @@ fn write_voronoi(path: &Path, v: &Voronoi, frame: Option<&Frame>) -> Result<usiz
 
 /// `pymesh triangulate INPUT -o OUT`.
 pub fn run(g: &Global, a: TriangulateArgs) -> Result<Status> {
+    run_as(g, a, "triangulate")
+}
+
+/// `pymesh retriangulate MESH -o OUT --max-area A` (PyMesh's retriangulate.py): the
+/// mesh's triangles refined under the area bound, its boundary kept.
+pub fn retriangulate(g: &Global, r: RetriangulateArgs) -> Result<Status> {
+    let a = TriangulateArgs {
+        input: r.input,
+        min_angle: r.min_angle,
+        max_area: Some(r.max_area),
+        max_areas: None,
+        holes: Vec::new(),
+        auto_hole_detection: false,
+        keep_convex_hull: false,
+        conforming_delaunay: false,
+        no_split_boundary: r.no_split_boundary,
+        max_steiner: r.no_steiner_points.then_some(0),
+        algorithm: AlgorithmArg::DivideAndConquer,
+        verbosity: 0,
+        voronoi: None,
+        format: r.format,
+        out: r.out,
+    };
+    run_as(g, a, "retriangulate")
+}
+
+fn run_as(g: &Global, a: TriangulateArgs, command: &str) -> Result<Status> {
     let start = Instant::now();
     let loaded = read_data(&a.input, a.format.input_format.as_deref())?;
+    if command == "retriangulate" {
+        anyhow::ensure!(
+            matches!(&loaded.data, pymesh_io::Data::Mesh(m) if m.num_faces() > 0),
+            "{}: retriangulate takes a 2D or planar 3D triangle mesh",
+            loaded.path
+        );
+    }
     let (mut t, frame) = triangle_of(&loaded, a.max_areas.as_deref())?;
     apply(&mut t, &a)?;
     let plan = OutputPlan::new(&a.out, Some(pymesh_io::Format::Ply))?;
@@ -271,10 +305,10 @@ pub fn run(g: &Global, a: TriangulateArgs) -> Result<Status> {
     let read_time = start.elapsed().as_secs_f64();
     let out = t
         .run()
-        .map_err(|e| anyhow!("triangulate: {}: {e}", loaded.path))?;
+        .map_err(|e| anyhow!("{command}: {}: {e}", loaded.path))?;
     let compute = start.elapsed().as_secs_f64() - read_time;
     let mut mesh =
-        pymesh_triangle::to_mesh(&out, frame.as_ref()).map_err(|e| anyhow!("triangulate: {e}"))?;
+        pymesh_triangle::to_mesh(&out, frame.as_ref()).map_err(|e| anyhow!("{command}: {e}"))?;
     let dropped = plan.fit(&mut mesh);
     let mut fields = fields_of(&out, &t);
     fields.insert("input_kind".into(), json!(kind_name(loaded.format.kind())));
@@ -282,7 +316,7 @@ pub fn run(g: &Global, a: TriangulateArgs) -> Result<Status> {
     if g.verbose > 0 || t.verbosity > 0 {
         let i = &out.info;
         eprintln!(
-            "triangulate: {} vertices, {} triangles, {} Steiner points, minimum angle {:.3}°",
+            "{command}: {} vertices, {} triangles, {} Steiner points, minimum angle {:.3}°",
             i.num_vertices, i.num_faces, i.num_steiner_points, i.min_angle
         );
     }
@@ -302,7 +336,7 @@ pub fn run(g: &Global, a: TriangulateArgs) -> Result<Status> {
             );
         }
         let report = envelope(
-            "triangulate",
+            command,
             vec![read_entry(&loaded.info, &loaded.path)],
             Some(output_entry(&plan)),
             fields,

@@ -366,3 +366,109 @@ fn bad_input_exits_2_with_the_line() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("collinear"));
     assert!(!d.path().join("o.ply").exists());
 }
+
+/// Area of a triangle mesh (2D: signed; 3D: unsigned).
+fn mesh_area(m: &pymesh_core::Mesh) -> f64 {
+    m.faces
+        .chunks(3)
+        .map(|t| {
+            let p = |i: usize| -> [f64; 3] {
+                let v = m.dim * t[i] as usize;
+                let z = if m.dim == 3 { m.vertices[v + 2] } else { 0.0 };
+                [m.vertices[v], m.vertices[v + 1], z]
+            };
+            let (a, b, c) = (p(0), p(1), p(2));
+            let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+            let w = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+            let n = [
+                u[1] * w[2] - u[2] * w[1],
+                u[2] * w[0] - u[0] * w[2],
+                u[0] * w[1] - u[1] * w[0],
+            ];
+            if m.dim == 2 {
+                n[2] / 2.0
+            } else {
+                (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt() / 2.0
+            }
+        })
+        .sum()
+}
+
+#[test]
+fn retriangulate_keeps_the_area_and_refines() {
+    let d = crate::common::tmp();
+    let s = crate::common::s;
+    // PyMesh's test: more triangles, same total area; a 2D box and a tilted planar
+    // quad in 3D (x + y + z = 1), returned in its plane.
+    let sq = d.path().join("sq.ply");
+    crate::common::ok(&[
+        "generate",
+        "box",
+        "--box-min",
+        "0",
+        "0",
+        "--box-max",
+        "2",
+        "1",
+        "-o",
+        s(&sq),
+    ]);
+    let quad = d.path().join("quad.obj");
+    std::fs::write(
+        &quad,
+        "v 1 0 0\nv 0 1 0\nv -1 2 0\nv 0 0 1\nf 1 2 4\nf 2 3 4\n",
+    )
+    .unwrap();
+    for (input, bound) in [(&sq, 0.05), (&quad, 0.02)] {
+        let before = crate::common::read(input);
+        let o = d.path().join("o.ply");
+        let r = crate::common::report(&[
+            "retriangulate",
+            s(input),
+            "-o",
+            s(&o),
+            "--max-area",
+            &bound.to_string(),
+        ]);
+        assert_eq!(r["command"], "retriangulate");
+        let m = crate::common::read(&o);
+        assert!(m.num_faces() > before.num_faces());
+        let (a0, a1) = (mesh_area(&before), mesh_area(&m));
+        assert!(
+            (a0 - a1).abs() <= 1e-12 * a0,
+            "{}: {a0} vs {a1}",
+            input.display()
+        );
+        // Every triangle within the bound (area in the plane).
+        let each = m.faces.len() / 3;
+        assert!(a1 / each as f64 <= bound);
+        if m.dim == 3 {
+            for v in m.vertices.chunks(3) {
+                assert!(
+                    (v[0] + v[1] + v[2] - 1.0).abs() < 1e-12,
+                    "off the plane: {v:?}"
+                );
+            }
+        }
+    }
+    // No Steiner points: the vertices stay the input's.
+    let o = d.path().join("n.ply");
+    let r = crate::common::report(&[
+        "retriangulate",
+        s(&sq),
+        "-o",
+        s(&o),
+        "-a",
+        "0.05",
+        "--no-steiner-points",
+    ]);
+    assert_eq!(r["num_steiner_points"], 0);
+    // A point set is not a mesh to retriangulate.
+    let pts = d.path().join("p.xyz.dmat");
+    std::fs::write(&pts, "2 3\n0 1 0\n0 0 1\n").unwrap();
+    let out = crate::common::pymesh()
+        .args(["retriangulate", s(&pts), "-o", s(&o), "-a", "1"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+}
