@@ -21,7 +21,8 @@
 use crate::BooleanError;
 use crate::bvh::{Aabb, Bvh};
 use crate::resolve::Arrangement;
-use crate::winding::Labels;
+use crate::union_find::UnionFind;
+use crate::winding::{Crossing, Labels, segment_crossing};
 use pymesh_predicates::implicit::orient3d;
 use pymesh_predicates::ring::{Ring, dot3, lift3};
 use pymesh_predicates::{Construction, Dyadic, ImplicitPoint, Interval, Plane, PointRef};
@@ -37,28 +38,6 @@ pub struct Cells {
     pub num_components: usize,
     /// Patches with a boundary edge (open surfaces), whose two sides are one cell.
     pub num_open_patches: usize,
-}
-
-/// Union–find over patch sides (`2·patch + side`) and the ambient cell (the last).
-struct Forest(Vec<u32>);
-
-impl Forest {
-    fn find(&mut self, mut x: u32) -> u32 {
-        while self.0[x as usize] != x {
-            let p = self.0[x as usize];
-            self.0[x as usize] = self.0[p as usize];
-            x = p;
-        }
-        x
-    }
-
-    fn union(&mut self, a: u32, b: u32) {
-        let (a, b) = (self.find(a), self.find(b));
-        if a != b {
-            let (lo, hi) = (a.min(b), a.max(b));
-            self.0[hi as usize] = lo;
-        }
-    }
 }
 
 /// A group sharing an edge `a → b`: its opposite point and whether its representative
@@ -80,9 +59,9 @@ pub fn extract_cells(arr: &Arrangement, labels: &Labels) -> Result<Cells, Boolea
     let side =
         |g: usize, front: bool| -> u32 { 2 * labels.patch[g] + u32::from(front == labels.flip[g]) };
     let ambient = 2 * np as u32;
-    let mut forest = Forest((0..=ambient).collect());
+    let mut forest = UnionFind::new(ambient as usize + 1);
     // Components over patches: every shared edge joins.
-    let mut comp = Forest((0..np as u32).collect());
+    let mut comp = UnionFind::new(np);
     // Groups around each vertex (counting sort), to find each edge's users.
     let nverts = pts.len();
     let mut count = vec![0u32; nverts + 1];
@@ -195,7 +174,7 @@ pub fn extract_cells(arr: &Arrangement, labels: &Labels) -> Result<Cells, Boolea
     let amb = forest.find(ambient);
     id[amb as usize] = 0;
     let mut next = 1u32;
-    let mut cell = |x: u32, forest: &mut Forest| -> u32 {
+    let mut cell = |x: u32, forest: &mut UnionFind| -> u32 {
         let r = forest.find(x) as usize;
         if id[r] == u32::MAX {
             id[r] = next;
@@ -272,7 +251,7 @@ fn sort_about_edge(
 
 /// A face crossed by a nesting segment `c → q`: its group, the sign of `q` against its
 /// plane, and the crossing parameter `t = A / B` in both number types.
-struct Crossing {
+struct Hit {
     group: u32,
     q_side: i8,
     approx: (Interval, Interval),
@@ -298,7 +277,7 @@ fn nest(
     first_group: &[usize],
     side: &impl Fn(usize, bool) -> u32,
     ambient: u32,
-    forest: &mut Forest,
+    forest: &mut UnionFind,
 ) -> Result<(), BooleanError> {
     let prep = arr.prepared;
     let pts = &arr.points;
@@ -342,43 +321,24 @@ fn nest(
             let mut candidates = Vec::new();
             bvh.for_each_on_segment(q, cf, |h| candidates.push(h));
             candidates.sort_unstable();
-            let mut hits: Vec<Crossing> = Vec::new();
+            let mut hits: Vec<Hit> = Vec::new();
             for h in candidates {
                 if h as usize == g0 {
                     continue;
                 }
-                let [h0, h1, h2] = rep(h as usize).map(|v| pts.get(v));
-                let oq = orient3d(h0, h1, h2, qref);
-                let oc = orient3d(h0, h1, h2, cref);
-                if oq == 0 {
-                    // The segment ends in the plane (or runs along it): another one.
-                    continue 'rays;
-                }
-                if oc == 0 {
-                    // The plane passes through c, which the face itself does not
-                    // contain (faces meet only along edges): no crossing.
-                    continue;
-                }
-                if oq == oc {
-                    continue;
-                }
-                let e = [
-                    orient3d(qref, cref, h0, h1),
-                    orient3d(qref, cref, h1, h2),
-                    orient3d(qref, cref, h2, h0),
-                ];
-                let pos = e.iter().filter(|&&x| x > 0).count();
-                let neg = e.iter().filter(|&&x| x < 0).count();
-                if pos == 3 || neg == 3 {
-                    let plane = Plane::Triangle(corners(source(h as usize)));
-                    hits.push(Crossing {
-                        group: h,
-                        q_side: oq,
-                        approx: crossing_parameter(&plane, &c_approx, q),
-                        plane,
-                    });
-                } else if pos == 0 || neg == 0 {
-                    continue 'rays;
+                let t = rep(h as usize).map(|v| pts.get(v));
+                match segment_crossing(qref, cref, t) {
+                    Crossing::Through(oq) => {
+                        let plane = Plane::Triangle(corners(source(h as usize)));
+                        hits.push(Hit {
+                            group: h,
+                            q_side: oq,
+                            approx: crossing_parameter(&plane, &c_approx, q),
+                            plane,
+                        });
+                    }
+                    Crossing::Misses => {}
+                    Crossing::Degenerate => continue 'rays,
                 }
             }
             let mut tie = false;
@@ -425,7 +385,7 @@ fn nest(
 
 /// Orders two crossings by their parameter along `c → q` (smaller = nearer `c`):
 /// `sign(t1 − t2) = sign(A1·B2 − A2·B1) · sign(B1) · sign(B2)`, by intervals first.
-fn compare_parameters(x: &Crossing, y: &Crossing, c: &[Dyadic; 4], q: [f64; 3]) -> Ordering {
+fn compare_parameters(x: &Hit, y: &Hit, c: &[Dyadic; 4], q: [f64; 3]) -> Ordering {
     let ((a1, b1), (a2, b2)) = (x.approx, y.approx);
     let filtered = (a1 * b2 - a2 * b1)
         .sign()

@@ -22,6 +22,7 @@ pub mod resolve;
 pub mod round;
 pub mod store;
 pub mod triangulate;
+mod union_find;
 pub mod winding;
 
 pub use boolean::{BooleanInfo, BooleanOp, CsgTree, boolean, csg};

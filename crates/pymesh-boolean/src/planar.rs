@@ -22,6 +22,7 @@ use crate::BooleanError;
 use crate::boolean::CsgTree;
 use crate::bvh::{Aabb, Bvh};
 use crate::triangulate::Triangulation;
+use crate::union_find::UnionFind;
 use pymesh_core::Mesh;
 use pymesh_predicates::implicit::{cmp_axis, incircle, orient2d, same_point};
 use pymesh_predicates::{Construction, ImplicitPoint, Plane, PointRef};
@@ -291,26 +292,6 @@ fn pair_cuts(s: &Seg, t: &Seg, i: u32, j: u32) -> Vec<(u32, Cut)> {
 /// The cuts of one intersecting pair `(i, j)`, `i < j`: (segment, cut).
 type PairCuts = (u32, u32, Vec<(u32, Cut)>);
 
-/// Union–find.
-struct Forest(Vec<u32>);
-
-impl Forest {
-    fn find(&mut self, mut x: u32) -> u32 {
-        while self.0[x as usize] != x {
-            let p = self.0[x as usize];
-            self.0[x as usize] = self.0[p as usize];
-            x = p;
-        }
-        x
-    }
-    fn union(&mut self, a: u32, b: u32) {
-        let (a, b) = (self.find(a), self.find(b));
-        if a != b {
-            self.0[a.max(b) as usize] = a.min(b);
-        }
-    }
-}
-
 /// `tree` over `operands` (each with its fill rule), exactly. Errors: internal
 /// inconsistencies only (reported, never a wrong result).
 pub fn boolean_2d(
@@ -515,8 +496,8 @@ pub fn boolean_2d(
     }
     // Faces unbounded per connected piece, joined to the face that holds it.
     let unbounded = nf;
-    let mut faces = Forest((0..=nf).collect());
-    let mut comp = Forest((0..np as u32).collect());
+    let mut faces = UnionFind::new(nf as usize + 1);
+    let mut comp = UnionFind::new(np);
     for &(u, v) in &edges {
         comp.union(u, v);
     }

@@ -43,6 +43,43 @@ pub(crate) fn direction(k: usize) -> [f64; 3] {
     [r * a.cos(), r * a.sin(), z]
 }
 
+/// How the segment `q → c` (`c` on a face of its own) meets another triangle.
+pub(crate) enum Crossing {
+    /// Through the triangle's interior; the sign of `q` against its plane.
+    Through(i8),
+    Misses,
+    /// Through an edge or a vertex, or ending in the plane: cast another segment.
+    Degenerate,
+}
+
+/// Classifies `q → c` against triangle `t`, exactly. A plane through `c` is not
+/// crossed (faces meet only along edges, so the triangle does not contain `c`).
+pub(crate) fn segment_crossing(q: PointRef, c: PointRef, t: [PointRef; 3]) -> Crossing {
+    let [h0, h1, h2] = t;
+    let oq = orient3d(h0, h1, h2, q);
+    if oq == 0 {
+        return Crossing::Degenerate;
+    }
+    let oc = orient3d(h0, h1, h2, c);
+    if oc == 0 || oq == oc {
+        return Crossing::Misses;
+    }
+    let e = [
+        orient3d(q, c, h0, h1),
+        orient3d(q, c, h1, h2),
+        orient3d(q, c, h2, h0),
+    ];
+    let pos = e.iter().filter(|&&x| x > 0).count();
+    let neg = e.iter().filter(|&&x| x < 0).count();
+    if pos == 3 || neg == 3 {
+        Crossing::Through(oq)
+    } else if pos == 0 || neg == 0 {
+        Crossing::Degenerate
+    } else {
+        Crossing::Misses
+    }
+}
+
 /// Union–find with the parity of each element relative to its root.
 struct ParityForest {
     parent: Vec<u32>,
@@ -279,27 +316,14 @@ pub fn label(
                     }
                     let [h0, h1, h2] =
                         prep.faces[h as usize].map(|v| PointRef::Explicit(prep.points[v as usize]));
-                    let oq = orient3d(h0, h1, h2, qref);
-                    if oq == 0 {
-                        continue 'rays;
-                    }
-                    let oc = orient3d(h0, h1, h2, cref);
-                    if oc == 0 || oq == oc {
-                        continue;
-                    }
-                    let e = [
-                        orient3d(qref, cref, h0, h1),
-                        orient3d(qref, cref, h1, h2),
-                        orient3d(qref, cref, h2, h0),
-                    ];
-                    let pos = e.iter().filter(|&&x| x > 0).count();
-                    let neg = e.iter().filter(|&&x| x < 0).count();
-                    if pos == 3 || neg == 3 {
+                    match segment_crossing(qref, cref, [h0, h1, h2]) {
                         // Front to back enters the operand's solid.
-                        w[operand[h as usize] as usize] += if oq > 0 { 1 } else { -1 };
-                    } else if pos == 0 || neg == 0 {
-                        // Through an edge or a vertex: try another direction.
-                        continue 'rays;
+                        Crossing::Through(oq) => {
+                            w[operand[h as usize] as usize] += if oq > 0 { 1 } else { -1 }
+                        }
+                        Crossing::Misses => {}
+                        // Through an edge, a vertex or the plane: another direction.
+                        Crossing::Degenerate => continue 'rays,
                     }
                 }
                 // Arrived on the side of the representative where q is.
