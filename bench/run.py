@@ -1939,6 +1939,56 @@ for _angle in (20, 30):
     ))
 
 
+# --- tet/* (issue 9): 3D Delaunay --------------------------------------------------------------
+TET_POINTS = 1_000_000
+
+
+def _prep_tet_points():
+    import numpy as np
+    P = np.random.default_rng(9).random((TET_POINTS, 3))
+    path = workdir("tet_points_1M.node")
+    if not os.path.exists(path):
+        with open(path, "w") as fh:
+            fh.write("%d 3 0 0\n" % len(P))
+            fh.write("".join("%d %r %r %r\n" % (i + 1, float(x), float(y), float(z))
+                             for i, (x, y, z) in enumerate(P)))
+    return {"size": "1M uniform points", "path": path, "P": P, "out": workdir("tet_delaunay.msh"),
+            "elems": TET_POINTS, "report": workdir("tet_delaunay.json")}
+
+
+def _igl_tetgen_points(p):
+    import numpy as np
+    import igl.copyleft.tetgen
+    return igl.copyleft.tetgen.tetrahedralize(p["P"], np.zeros((0, 3), dtype=np.int64), flags="Q")[1]
+
+
+def _tet_report_info(p):
+    with open(p["report"]) as fh:
+        r = json.load(fh)
+    p.setdefault("info", []).append("pymesh: %d tets, volume %.12g (hull %.12g)"
+                                    % (r["num_tets"], r["volume"], r["hull_volume"]))
+    if abs(r["volume"] - r["hull_volume"]) > 1e-9 * r["hull_volume"]:
+        return "tet volumes %r do not add up to the hull's %r" % (r["volume"], r["hull_volume"])
+    return None
+
+
+register(Workload(
+    name="tet/delaunay-1M",
+    prepare=_prep_tet_points,
+    pymesh=lambda p: ["tetrahedralize", p["path"], "-o", p["out"], "--report", p["report"], "--timings"],
+    peers={"libigl": _igl_tetgen_points, "scipy": lambda p: __import__("scipy.spatial").spatial.Delaunay(p["P"])},
+    full_only={"scipy": "qhull takes ~60 s for 1M points here"},
+    report_time="compute",
+    elem_rate="pt",
+    quick=False,
+    note="Delaunay tetrahedralization of 1M uniform points. pymesh: tetrahedralize points.node, its "
+         "report's compute time (read, quality statistics and write excluded); libigl: "
+         "copyleft.tetgen.tetrahedralize(V, [], 'Q') (TetGen 1.6; the tetgen package segfaults on a "
+         "point set); scipy: spatial.Delaunay (qhull, --full only). Target (issue 9): ≤ 1.0 s",
+    verify=_tet_report_info,
+))
+
+
 # --- selfintersect/detect-icosphere-r8 ------------------------------------------------------------
 def _prep_detect():
     path = icosphere_file(8)

@@ -65,6 +65,7 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('offset', 'offset', [CompletionResultType]::ParameterValue, 'Offset a 2D region by a distance (round joins), through the exact 2D engine')
             [CompletionResult]::new('triangulate', 'triangulate', [CompletionResultType]::ParameterValue, 'Mesh a 2D domain (PSLG, points, polylines, a mesh) with Triangle''s options, exactly')
             [CompletionResult]::new('retriangulate', 'retriangulate', [CompletionResultType]::ParameterValue, 'Refine a planar triangle mesh under an area bound (PyMesh''s retriangulate.py)')
+            [CompletionResult]::new('tetrahedralize', 'tetrahedralize', [CompletionResultType]::ParameterValue, 'Tetrahedralize a point set: the exact Delaunay tetrahedralization')
             [CompletionResult]::new('minkowski', 'minkowski', [CompletionResultType]::ParameterValue, 'Minkowski sum of a closed mesh with a polyline, exactly')
             [CompletionResult]::new('hull', 'hull', [CompletionResultType]::ParameterValue, 'Exact convex hull (2D or 3D) of a mesh''s vertices or a point set')
             [CompletionResult]::new('completions', 'completions', [CompletionResultType]::ParameterValue, 'Print a shell completion script (generates completions/)')
@@ -1211,6 +1212,32 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('--version', '--version', [CompletionResultType]::ParameterName, 'Print version')
             break
         }
+        'pymesh;tetrahedralize' {
+            [CompletionResult]::new('--input-format', '--input-format', [CompletionResultType]::ParameterName, 'Input format (default: from the extension; for stdin, sniffed from the content)')
+            [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
+            [CompletionResult]::new('--output', '--output', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
+            [CompletionResult]::new('-f', '-f', [CompletionResultType]::ParameterName, 'Output format (default: from the output extension; required for stdout)')
+            [CompletionResult]::new('--format', '--format', [CompletionResultType]::ParameterName, 'Output format (default: from the output extension; required for stdout)')
+            [CompletionResult]::new('--quantization', '--quantization', [CompletionResultType]::ParameterName, 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)')
+            [CompletionResult]::new('--msh-version', '--msh-version', [CompletionResultType]::ParameterName, 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1')
+            [CompletionResult]::new('--report', '--report', [CompletionResultType]::ParameterName, 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)')
+            [CompletionResult]::new('-j', '-j', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
+            [CompletionResult]::new('--threads', '--threads', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
+            [CompletionResult]::new('--points', '--points', [CompletionResultType]::ParameterName, 'Tetrahedralize the input''s vertices, ignoring its faces and cells')
+            [CompletionResult]::new('--ascii', '--ascii', [CompletionResultType]::ParameterName, 'Write the text encoding of a format that has a binary one (PLY, STL)')
+            [CompletionResult]::new('--float', '--float', [CompletionResultType]::ParameterName, 'Write 32-bit floats instead of doubles')
+            [CompletionResult]::new('--pretty', '--pretty', [CompletionResultType]::ParameterName, 'Pretty-print the report')
+            [CompletionResult]::new('--timings', '--timings', [CompletionResultType]::ParameterName, 'Add timings (seconds) to the report; off by default so reports are reproducible')
+            [CompletionResult]::new('-q', '-q', [CompletionResultType]::ParameterName, 'Print less (no warnings, no progress, no check summary)')
+            [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Print less (no warnings, no progress, no check summary)')
+            [CompletionResult]::new('-v', '-v', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
+            [CompletionResult]::new('--verbose', '--verbose', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help')
+            [CompletionResult]::new('-V', '-V ', [CompletionResultType]::ParameterName, 'Print version')
+            [CompletionResult]::new('--version', '--version', [CompletionResultType]::ParameterName, 'Print version')
+            break
+        }
         'pymesh;minkowski' {
             [CompletionResult]::new('--input-format', '--input-format', [CompletionResultType]::ParameterName, 'Input format (default: from the extension; for stdin, sniffed from the content)')
             [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
@@ -1324,6 +1351,7 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('offset', 'offset', [CompletionResultType]::ParameterValue, 'Offset a 2D region by a distance (round joins), through the exact 2D engine')
             [CompletionResult]::new('triangulate', 'triangulate', [CompletionResultType]::ParameterValue, 'Mesh a 2D domain (PSLG, points, polylines, a mesh) with Triangle''s options, exactly')
             [CompletionResult]::new('retriangulate', 'retriangulate', [CompletionResultType]::ParameterValue, 'Refine a planar triangle mesh under an area bound (PyMesh''s retriangulate.py)')
+            [CompletionResult]::new('tetrahedralize', 'tetrahedralize', [CompletionResultType]::ParameterValue, 'Tetrahedralize a point set: the exact Delaunay tetrahedralization')
             [CompletionResult]::new('minkowski', 'minkowski', [CompletionResultType]::ParameterValue, 'Minkowski sum of a closed mesh with a polyline, exactly')
             [CompletionResult]::new('hull', 'hull', [CompletionResultType]::ParameterValue, 'Exact convex hull (2D or 3D) of a mesh''s vertices or a point set')
             [CompletionResult]::new('completions', 'completions', [CompletionResultType]::ParameterValue, 'Print a shell completion script (generates completions/)')
@@ -1455,6 +1483,9 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             break
         }
         'pymesh;help;retriangulate' {
+            break
+        }
+        'pymesh;help;tetrahedralize' {
             break
         }
         'pymesh;help;minkowski' {

@@ -127,6 +127,9 @@ _pymesh() {
             pymesh,tet-to-hex)
                 cmd="pymesh__subcmd__tet__subcmd__to__subcmd__hex"
                 ;;
+            pymesh,tetrahedralize)
+                cmd="pymesh__subcmd__tetrahedralize"
+                ;;
             pymesh,transform)
                 cmd="pymesh__subcmd__transform"
                 ;;
@@ -286,6 +289,9 @@ _pymesh() {
             pymesh__subcmd__help,tet-to-hex)
                 cmd="pymesh__subcmd__help__subcmd__tet__subcmd__to__subcmd__hex"
                 ;;
+            pymesh__subcmd__help,tetrahedralize)
+                cmd="pymesh__subcmd__help__subcmd__tetrahedralize"
+                ;;
             pymesh__subcmd__help,transform)
                 cmd="pymesh__subcmd__help__subcmd__transform"
                 ;;
@@ -317,7 +323,7 @@ _pymesh() {
 
     case "${cmd}" in
         pymesh)
-            opts="-q -v -j -h -V --quiet --verbose --threads --help --version generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform collapse fix remesh remove-degenerated-triangles remove-obtuse-triangles split subdivide quad-to-tri hex-to-tet tet-to-hex self-intersections resolve-self-intersection boolean csg self-union outer-hull cells offset triangulate retriangulate minkowski hull completions man help"
+            opts="-q -v -j -h -V --quiet --verbose --threads --help --version generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform collapse fix remesh remove-degenerated-triangles remove-obtuse-triangles split subdivide quad-to-tri hex-to-tet tet-to-hex self-intersections resolve-self-intersection boolean csg self-union outer-hull cells offset triangulate retriangulate tetrahedralize minkowski hull completions man help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 1 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -1363,7 +1369,7 @@ _pymesh() {
             return 0
             ;;
         pymesh__subcmd__help)
-            opts="generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform collapse fix remesh remove-degenerated-triangles remove-obtuse-triangles split subdivide quad-to-tri hex-to-tet tet-to-hex self-intersections resolve-self-intersection boolean csg self-union outer-hull cells offset triangulate retriangulate minkowski hull completions man help"
+            opts="generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform collapse fix remesh remove-degenerated-triangles remove-obtuse-triangles split subdivide quad-to-tri hex-to-tet tet-to-hex self-intersections resolve-self-intersection boolean csg self-union outer-hull cells offset triangulate retriangulate tetrahedralize minkowski hull completions man help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -1965,6 +1971,20 @@ _pymesh() {
             return 0
             ;;
         pymesh__subcmd__help__subcmd__tet__subcmd__to__subcmd__hex)
+            opts=""
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        pymesh__subcmd__help__subcmd__tetrahedralize)
             opts=""
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
@@ -3398,6 +3418,60 @@ _pymesh() {
             ;;
         pymesh__subcmd__tet__subcmd__to__subcmd__hex)
             opts="-o -f -q -v -j -h -V --input-format --output --format --ascii --float --quantization --msh-version --report --pretty --timings --maps --quiet --verbose --threads --help --version"
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                --input-format)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --output)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -o)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --format)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -f)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --quantization)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --msh-version)
+                    COMPREPLY=($(compgen -W "2.2 4.1" -- "${cur}"))
+                    return 0
+                    ;;
+                --report)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --threads)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -j)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        pymesh__subcmd__tetrahedralize)
+            opts="-o -f -q -v -j -h -V --points --input-format --output --format --ascii --float --quantization --msh-version --report --pretty --timings --quiet --verbose --threads --help --version"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0

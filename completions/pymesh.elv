@@ -62,6 +62,7 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand offset 'Offset a 2D region by a distance (round joins), through the exact 2D engine'
             cand triangulate 'Mesh a 2D domain (PSLG, points, polylines, a mesh) with Triangle''s options, exactly'
             cand retriangulate 'Refine a planar triangle mesh under an area bound (PyMesh''s retriangulate.py)'
+            cand tetrahedralize 'Tetrahedralize a point set: the exact Delaunay tetrahedralization'
             cand minkowski 'Minkowski sum of a closed mesh with a polyline, exactly'
             cand hull 'Exact convex hull (2D or 3D) of a mesh''s vertices or a point set'
             cand completions 'Print a shell completion script (generates completions/)'
@@ -1159,6 +1160,31 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand -V 'Print version'
             cand --version 'Print version'
         }
+        &'pymesh;tetrahedralize'= {
+            cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
+            cand -o 'Output file, `-` for stdout. Written atomically'
+            cand --output 'Output file, `-` for stdout. Written atomically'
+            cand -f 'Output format (default: from the output extension; required for stdout)'
+            cand --format 'Output format (default: from the output extension; required for stdout)'
+            cand --quantization 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)'
+            cand --msh-version 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1'
+            cand --report 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)'
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --points 'Tetrahedralize the input''s vertices, ignoring its faces and cells'
+            cand --ascii 'Write the text encoding of a format that has a binary one (PLY, STL)'
+            cand --float 'Write 32-bit floats instead of doubles'
+            cand --pretty 'Pretty-print the report'
+            cand --timings 'Add timings (seconds) to the report; off by default so reports are reproducible'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help'
+            cand --help 'Print help'
+            cand -V 'Print version'
+            cand --version 'Print version'
+        }
         &'pymesh;minkowski'= {
             cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
             cand -o 'Output file, `-` for stdout. Written atomically'
@@ -1268,6 +1294,7 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand offset 'Offset a 2D region by a distance (round joins), through the exact 2D engine'
             cand triangulate 'Mesh a 2D domain (PSLG, points, polylines, a mesh) with Triangle''s options, exactly'
             cand retriangulate 'Refine a planar triangle mesh under an area bound (PyMesh''s retriangulate.py)'
+            cand tetrahedralize 'Tetrahedralize a point set: the exact Delaunay tetrahedralization'
             cand minkowski 'Minkowski sum of a closed mesh with a polyline, exactly'
             cand hull 'Exact convex hull (2D or 3D) of a mesh''s vertices or a point set'
             cand completions 'Print a shell completion script (generates completions/)'
@@ -1359,6 +1386,8 @@ set edit:completion:arg-completer[pymesh] = {|@words|
         &'pymesh;help;triangulate'= {
         }
         &'pymesh;help;retriangulate'= {
+        }
+        &'pymesh;help;tetrahedralize'= {
         }
         &'pymesh;help;minkowski'= {
         }

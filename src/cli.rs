@@ -7,6 +7,7 @@ use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum};
 
 use crate::cli_boolean as cb;
 use crate::cli_cleanup as cc;
+use crate::cli_tet as ctet;
 use crate::cli_triangle as ct;
 
 const ABOUT: &str = "PyMesh's geometry-processing toolkit in one binary: mesh files in and out, \
@@ -156,6 +157,9 @@ pub enum Command {
     /// Refine a planar triangle mesh under an area bound (PyMesh's retriangulate.py).
     #[command(after_help = ct::RETRIANGULATE_AFTER)]
     Retriangulate(ct::RetriangulateArgs),
+    /// Tetrahedralize a point set: the exact Delaunay tetrahedralization.
+    #[command(after_help = ctet::TETRAHEDRALIZE_AFTER)]
+    Tetrahedralize(ctet::TetrahedralizeArgs),
     /// Minkowski sum of a closed mesh with a polyline, exactly.
     #[command(after_help = cb::MINKOWSKI_AFTER)]
     Minkowski(cb::MinkowskiArgs),

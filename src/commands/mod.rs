@@ -12,6 +12,7 @@ mod hull;
 mod info;
 mod planar;
 mod solid;
+mod tetrahedralize;
 mod triangulate;
 
 use anyhow::{Context, Result};
@@ -52,6 +53,7 @@ pub fn run(cli: Cli) -> Result<Status> {
         Command::Offset(args) => planar::offset(g, args),
         Command::Hull(args) => hull::run(g, args),
         Command::Triangulate(args) => triangulate::run(g, args),
+        Command::Tetrahedralize(args) => tetrahedralize::run(g, args),
         Command::Retriangulate(args) => triangulate::retriangulate(g, args),
         Command::Submesh(args) => cleanup::submesh(g, args),
         Command::TetBoundary(args) => cleanup::tet_boundary(g, args),

@@ -46,6 +46,7 @@ const COMMANDS: &[&[&str]] = &[
     &["offset"],
     &["hull"],
     &["triangulate"],
+    &["tetrahedralize"],
     &["retriangulate"],
     &["completions"],
     &["man"],

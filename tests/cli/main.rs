@@ -17,4 +17,5 @@ mod planar;
 mod quality;
 mod roundtrip;
 mod solid;
+mod tetrahedralize;
 mod triangulate;
