@@ -37,6 +37,7 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('convert', 'convert', [CompletionResultType]::ParameterValue, 'Convert between formats, keeping attributes where the output format can hold them')
             [CompletionResult]::new('attribute', 'attribute', [CompletionResultType]::ParameterValue, 'Add, convert, import, rename and remove attributes; --list the predefined ones')
             [CompletionResult]::new('highlight', 'highlight', [CompletionResultType]::ParameterValue, 'Mark what is wrong with a mesh as per-element attributes (PyMesh''s highlight_*.py)')
+            [CompletionResult]::new('remove-nan', 'remove-nan', [CompletionResultType]::ParameterValue, 'Replace NaN/infinite vertex coordinates by their neighbours'' mean')
             [CompletionResult]::new('remove-isolated-vertices', 'remove-isolated-vertices', [CompletionResultType]::ParameterValue, 'Remove vertices no face or voxel uses')
             [CompletionResult]::new('remove-duplicated-vertices', 'remove-duplicated-vertices', [CompletionResultType]::ParameterValue, 'Merge vertices at the same place (or within --tol), keeping the most important')
             [CompletionResult]::new('remove-duplicated-faces', 'remove-duplicated-faces', [CompletionResultType]::ParameterValue, 'Remove duplicated faces by PyMesh''s dominant-orientation rule (or fins only)')
@@ -427,6 +428,32 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('--verbose', '--verbose', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
             [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
             [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help (see more with ''--help'')')
+            [CompletionResult]::new('-V', '-V ', [CompletionResultType]::ParameterName, 'Print version')
+            [CompletionResult]::new('--version', '--version', [CompletionResultType]::ParameterName, 'Print version')
+            break
+        }
+        'pymesh;remove-nan' {
+            [CompletionResult]::new('--input-format', '--input-format', [CompletionResultType]::ParameterName, 'Input format (default: from the extension; for stdin, sniffed from the content)')
+            [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
+            [CompletionResult]::new('--output', '--output', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
+            [CompletionResult]::new('-f', '-f', [CompletionResultType]::ParameterName, 'Output format (default: from the output extension; required for stdout)')
+            [CompletionResult]::new('--format', '--format', [CompletionResultType]::ParameterName, 'Output format (default: from the output extension; required for stdout)')
+            [CompletionResult]::new('--quantization', '--quantization', [CompletionResultType]::ParameterName, 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)')
+            [CompletionResult]::new('--msh-version', '--msh-version', [CompletionResultType]::ParameterName, 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1')
+            [CompletionResult]::new('--report', '--report', [CompletionResultType]::ParameterName, 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)')
+            [CompletionResult]::new('-j', '-j', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
+            [CompletionResult]::new('--threads', '--threads', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
+            [CompletionResult]::new('--ascii', '--ascii', [CompletionResultType]::ParameterName, 'Write the text encoding of a format that has a binary one (PLY, STL)')
+            [CompletionResult]::new('--float', '--float', [CompletionResultType]::ParameterName, 'Write 32-bit floats instead of doubles')
+            [CompletionResult]::new('--pretty', '--pretty', [CompletionResultType]::ParameterName, 'Pretty-print the report')
+            [CompletionResult]::new('--timings', '--timings', [CompletionResultType]::ParameterName, 'Add timings (seconds) to the report; off by default so reports are reproducible')
+            [CompletionResult]::new('--maps', '--maps', [CompletionResultType]::ParameterName, 'Also put the index maps (ori_*, index_map, *_sources: one entry per element) in the report; without it the report holds the counts')
+            [CompletionResult]::new('-q', '-q', [CompletionResultType]::ParameterName, 'Print less (no warnings, no progress, no check summary)')
+            [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Print less (no warnings, no progress, no check summary)')
+            [CompletionResult]::new('-v', '-v', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
+            [CompletionResult]::new('--verbose', '--verbose', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help')
             [CompletionResult]::new('-V', '-V ', [CompletionResultType]::ParameterName, 'Print version')
             [CompletionResult]::new('--version', '--version', [CompletionResultType]::ParameterName, 'Print version')
             break
@@ -1323,6 +1350,7 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('convert', 'convert', [CompletionResultType]::ParameterValue, 'Convert between formats, keeping attributes where the output format can hold them')
             [CompletionResult]::new('attribute', 'attribute', [CompletionResultType]::ParameterValue, 'Add, convert, import, rename and remove attributes; --list the predefined ones')
             [CompletionResult]::new('highlight', 'highlight', [CompletionResultType]::ParameterValue, 'Mark what is wrong with a mesh as per-element attributes (PyMesh''s highlight_*.py)')
+            [CompletionResult]::new('remove-nan', 'remove-nan', [CompletionResultType]::ParameterValue, 'Replace NaN/infinite vertex coordinates by their neighbours'' mean')
             [CompletionResult]::new('remove-isolated-vertices', 'remove-isolated-vertices', [CompletionResultType]::ParameterValue, 'Remove vertices no face or voxel uses')
             [CompletionResult]::new('remove-duplicated-vertices', 'remove-duplicated-vertices', [CompletionResultType]::ParameterValue, 'Merge vertices at the same place (or within --tol), keeping the most important')
             [CompletionResult]::new('remove-duplicated-faces', 'remove-duplicated-faces', [CompletionResultType]::ParameterValue, 'Remove duplicated faces by PyMesh''s dominant-orientation rule (or fins only)')
@@ -1399,6 +1427,9 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             break
         }
         'pymesh;help;highlight' {
+            break
+        }
+        'pymesh;help;remove-nan' {
             break
         }
         'pymesh;help;remove-isolated-vertices' {

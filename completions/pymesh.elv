@@ -34,6 +34,7 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand convert 'Convert between formats, keeping attributes where the output format can hold them'
             cand attribute 'Add, convert, import, rename and remove attributes; --list the predefined ones'
             cand highlight 'Mark what is wrong with a mesh as per-element attributes (PyMesh''s highlight_*.py)'
+            cand remove-nan 'Replace NaN/infinite vertex coordinates by their neighbours'' mean'
             cand remove-isolated-vertices 'Remove vertices no face or voxel uses'
             cand remove-duplicated-vertices 'Merge vertices at the same place (or within --tol), keeping the most important'
             cand remove-duplicated-faces 'Remove duplicated faces by PyMesh''s dominant-orientation rule (or fins only)'
@@ -404,6 +405,31 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand --verbose 'Print more about what is done (repeatable)'
             cand -h 'Print help (see more with ''--help'')'
             cand --help 'Print help (see more with ''--help'')'
+            cand -V 'Print version'
+            cand --version 'Print version'
+        }
+        &'pymesh;remove-nan'= {
+            cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
+            cand -o 'Output file, `-` for stdout. Written atomically'
+            cand --output 'Output file, `-` for stdout. Written atomically'
+            cand -f 'Output format (default: from the output extension; required for stdout)'
+            cand --format 'Output format (default: from the output extension; required for stdout)'
+            cand --quantization 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)'
+            cand --msh-version 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1'
+            cand --report 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)'
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --ascii 'Write the text encoding of a format that has a binary one (PLY, STL)'
+            cand --float 'Write 32-bit floats instead of doubles'
+            cand --pretty 'Pretty-print the report'
+            cand --timings 'Add timings (seconds) to the report; off by default so reports are reproducible'
+            cand --maps 'Also put the index maps (ori_*, index_map, *_sources: one entry per element) in the report; without it the report holds the counts'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help'
+            cand --help 'Print help'
             cand -V 'Print version'
             cand --version 'Print version'
         }
@@ -1266,6 +1292,7 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand convert 'Convert between formats, keeping attributes where the output format can hold them'
             cand attribute 'Add, convert, import, rename and remove attributes; --list the predefined ones'
             cand highlight 'Mark what is wrong with a mesh as per-element attributes (PyMesh''s highlight_*.py)'
+            cand remove-nan 'Replace NaN/infinite vertex coordinates by their neighbours'' mean'
             cand remove-isolated-vertices 'Remove vertices no face or voxel uses'
             cand remove-duplicated-vertices 'Merge vertices at the same place (or within --tol), keeping the most important'
             cand remove-duplicated-faces 'Remove duplicated faces by PyMesh''s dominant-orientation rule (or fins only)'
@@ -1330,6 +1357,8 @@ set edit:completion:arg-completer[pymesh] = {|@words|
         &'pymesh;help;attribute'= {
         }
         &'pymesh;help;highlight'= {
+        }
+        &'pymesh;help;remove-nan'= {
         }
         &'pymesh;help;remove-isolated-vertices'= {
         }

@@ -73,6 +73,9 @@ pub enum Command {
     /// Mark what is wrong with a mesh as per-element attributes (PyMesh's highlight_*.py).
     #[command(after_help = HIGHLIGHT_AFTER)]
     Highlight(HighlightArgs),
+    /// Replace NaN/infinite vertex coordinates by their neighbours' mean.
+    #[command(after_help = cc::REMOVE_NAN_AFTER)]
+    RemoveNan(cc::RemoveNanArgs),
     /// Remove vertices no face or voxel uses.
     #[command(after_help = cc::REMOVE_ISOLATED_AFTER)]
     RemoveIsolatedVertices(cc::RemoveIsolatedArgs),

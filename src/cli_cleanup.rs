@@ -33,6 +33,28 @@ Examples:
   pymesh remove-isolated-vertices scan.obj -o clean.obj
   pymesh remove-isolated-vertices scan.ply -o clean.ply --report - --maps";
 
+pub const REMOVE_NAN_AFTER: &str = "\
+PyMesh's remove_nan.py: every vertex with a NaN or infinite coordinate gets the mean of its
+finite neighbours (vertices sharing a face or voxel), in passes from the border of a bad
+region inward (each pass uses only the previous pass's values, so vertex order does not
+matter). Vertices that never reach a finite neighbour (an all-NaN component, an unused bad
+vertex) are removed with the faces and voxels that use them. Non-finite corner_texture UVs
+take the mean of their face's finite corners. The input may hold NaN/inf (other commands
+reject them at their line). Report: num_vertex_fixed, num_iterations, num_vertex_removed,
+num_face_removed, num_uv_fixed (and ori_vertex_index with --maps).
+
+Examples:
+  pymesh remove-nan scan.ply -o clean.ply --report -
+  pymesh remove-nan broken.obj -o fixed.obj --maps --report fixed.json";
+
+/// Options of `remove-nan`.
+#[derive(Debug, Args)]
+pub struct RemoveNanArgs {
+    /// Input and output.
+    #[command(flatten)]
+    pub io: MeshIo,
+}
+
 /// Options of `remove-isolated-vertices`.
 #[derive(Debug, Args)]
 pub struct RemoveIsolatedArgs {

@@ -84,6 +84,11 @@ pub fn kind_name(k: Kind) -> &'static str {
 ///
 /// Errors name the file and, for text formats, the line: `a.obj:12: ...`.
 pub fn read_data(path: &Path, format: Option<&str>) -> Result<LoadedData> {
+    read_data_with(path, format, &ReadOptions::default())
+}
+
+/// [`read_data`] with reader options (`remove-nan` reads non-finite coordinates).
+pub fn read_data_with(path: &Path, format: Option<&str>, opts: &ReadOptions) -> Result<LoadedData> {
     let shown = path.display().to_string();
     let stdin = is_stdio(path);
     let mut bytes = if stdin {
@@ -133,8 +138,8 @@ pub fn read_data(path: &Path, format: Option<&str>) -> Result<LoadedData> {
         }
         std::fs::read(base.with_extension(e)).ok()
     };
-    let (data, info) = pymesh_io::read(&bytes, format, &ReadOptions::default(), &siblings)
-        .map_err(|e| located(&name, e))?;
+    let (data, info) =
+        pymesh_io::read(&bytes, format, opts, &siblings).map_err(|e| located(&name, e))?;
     Ok(LoadedData {
         data,
         info,

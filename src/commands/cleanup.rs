@@ -8,13 +8,13 @@ use std::time::Instant;
 use anyhow::{Result, anyhow, bail};
 use pymesh_algo::cleanup::{self, Connectivity};
 use pymesh_core::{Domain, Mesh};
-use pymesh_io::Data;
+use pymesh_io::{Data, ReadOptions};
 use serde_json::{Map, Value, json};
 
 use crate::Status;
 use crate::cli::{Global, InputFormat, OutputArgs};
 use crate::cli_cleanup::*;
-use crate::io_plan::{LoadedData, OutputPlan, kind_name, read_data};
+use crate::io_plan::{LoadedData, OutputPlan, kind_name, read_data_with};
 use crate::report::{envelope, output_entry, read_entry, write_report};
 
 /// What an operation gives back: the mesh, its info (counts) and its index maps
@@ -27,7 +27,15 @@ pub(crate) struct Outcome {
 
 /// Reads a mesh (refusing files that hold something else).
 pub(crate) fn read_mesh(input: &Path, format: &InputFormat) -> Result<(Mesh, LoadedData)> {
-    let mut loaded = read_data(input, format.input_format.as_deref())?;
+    read_mesh_with(input, format, &ReadOptions::default())
+}
+
+fn read_mesh_with(
+    input: &Path,
+    format: &InputFormat,
+    opts: &ReadOptions,
+) -> Result<(Mesh, LoadedData)> {
+    let mut loaded = read_data_with(input, format.input_format.as_deref(), opts)?;
     let data = std::mem::replace(&mut loaded.data, Data::Mesh(Mesh::empty(3)));
     match data {
         Data::Mesh(m) => Ok((m, loaded)),
@@ -84,8 +92,19 @@ pub(crate) fn run_op(
     io: &MeshIo,
     op: impl FnOnce(&Mesh) -> Result<Outcome>,
 ) -> Result<Status> {
+    run_op_with(g, command, io, &ReadOptions::default(), op)
+}
+
+/// [`run_op`] with reader options.
+fn run_op_with(
+    g: &Global,
+    command: &str,
+    io: &MeshIo,
+    opts: &ReadOptions,
+    op: impl FnOnce(&Mesh) -> Result<Outcome>,
+) -> Result<Status> {
     let start = Instant::now();
-    let (mesh, loaded) = read_mesh(&io.input, &io.format)?;
+    let (mesh, loaded) = read_mesh_with(&io.input, &io.format, opts)?;
     let plan = plan_for(&io.out, loaded.format)?;
     let read_time = start.elapsed().as_secs_f64();
     let mut outcome = op(&mesh).map_err(|e| anyhow!("{command}: {e:#}"))?;
@@ -160,6 +179,26 @@ pub(crate) fn index_list(text: &str, what: &str) -> Result<Vec<u32>> {
     }
     anyhow::ensure!(!out.is_empty(), "{what}: give at least one index");
     Ok(out)
+}
+
+pub fn remove_nan(g: &Global, a: RemoveNanArgs) -> Result<Status> {
+    let opts = ReadOptions {
+        allow_non_finite: true,
+    };
+    run_op_with(g, "remove-nan", &a.io, &opts, |m| {
+        let (mesh, i, ori) = cleanup::remove_nan(m);
+        Ok(Outcome {
+            mesh,
+            info: info(&[
+                ("num_vertex_fixed", json!(i.num_vertex_fixed)),
+                ("num_iterations", json!(i.num_iterations)),
+                ("num_vertex_removed", json!(i.num_vertex_removed)),
+                ("num_face_removed", json!(i.num_face_removed)),
+                ("num_uv_fixed", json!(i.num_uv_fixed)),
+            ]),
+            maps: vec![("ori_vertex_index", ori)],
+        })
+    })
 }
 
 pub fn remove_isolated(g: &Global, a: RemoveIsolatedArgs) -> Result<Status> {

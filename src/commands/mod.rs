@@ -37,6 +37,7 @@ pub fn run(cli: Cli) -> Result<Status> {
         Command::Convert(args) => convert::run(g, args),
         Command::Attribute(args) => attribute::run(g, args),
         Command::Highlight(args) => highlight::run(g, args),
+        Command::RemoveNan(args) => cleanup::remove_nan(g, args),
         Command::RemoveIsolatedVertices(args) => cleanup::remove_isolated(g, args),
         Command::RemoveDuplicatedVertices(args) => cleanup::remove_duplicated_vertices(g, args),
         Command::RemoveDuplicatedFaces(args) => cleanup::remove_duplicated_faces(g, args),

@@ -694,3 +694,41 @@ fn fix_keeps_the_outer_hull_only() {
     assert!(c.closed && c.edge_manifold && c.vertex_manifold && c.oriented);
     assert_eq!(c.euler_characteristic, 2);
 }
+
+#[test]
+fn remove_nan_fills_from_neighbours() {
+    let d = tmp();
+    let (inp, out) = (d.path().join("nan.obj"), d.path().join("ok.obj"));
+    // A 3 × 3 grid whose centre is NaN, plus a triangle made only of NaN/inf vertices.
+    let mut t = String::new();
+    for y in 0..3 {
+        for x in 0..3 {
+            if (x, y) == (1, 1) {
+                t += "v nan 1 inf\n";
+            } else {
+                t += &format!("v {x} {y} 0\n");
+            }
+        }
+    }
+    t += "v nan nan nan\nv inf 0 0\nv 0 -inf 0\n";
+    for y in 0..2 {
+        for x in 0..2 {
+            let a = y * 3 + x + 1;
+            t += &format!("f {a} {} {}\nf {a} {} {}\n", a + 1, a + 4, a + 4, a + 3);
+        }
+    }
+    t += "f 10 11 12\n";
+    std::fs::write(&inp, t).unwrap();
+    // Every other command rejects the file at the NaN's line.
+    let a = pymesh().args(["info", s(&inp)]).assert().code(2);
+    let err = String::from_utf8_lossy(&a.get_output().stderr).to_string();
+    assert!(err.contains("nan.obj:5:"), "{err}");
+    let r = report(&["remove-nan", s(&inp), "-o", s(&out), "--maps"]);
+    assert_eq!(r["num_vertex_fixed"], 1);
+    assert_eq!(r["num_vertex_removed"], 3);
+    assert_eq!(r["num_face_removed"], 1);
+    assert_eq!(r["ori_vertex_index"].as_array().unwrap().len(), 9);
+    let m = read(&out);
+    assert_eq!(m.num_faces(), 8);
+    assert_eq!(&m.vertices[12..15], &[1.0, 1.0, 0.0]);
+}

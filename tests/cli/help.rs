@@ -17,6 +17,7 @@ const COMMANDS: &[&[&str]] = &[
     &["convert"],
     &["attribute"],
     &["highlight"],
+    &["remove-nan"],
     &["remove-isolated-vertices"],
     &["remove-duplicated-vertices"],
     &["remove-duplicated-faces"],

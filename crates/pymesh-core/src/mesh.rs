@@ -171,6 +171,19 @@ impl Mesh {
     /// # Errors
     /// The first [`MeshError`] found, scanning in index order.
     pub fn validate(&self) -> Result<(), MeshError> {
+        self.validate_impl(true)
+    }
+
+    /// [`Mesh::validate`] without the finiteness check: NaN and infinite coordinates
+    /// are accepted (the input of `remove-nan`); every structural check still holds.
+    ///
+    /// # Errors
+    /// As [`Mesh::validate`], except [`MeshError::NonFiniteVertex`].
+    pub fn validate_allowing_non_finite(&self) -> Result<(), MeshError> {
+        self.validate_impl(false)
+    }
+
+    fn validate_impl(&self, finite: bool) -> Result<(), MeshError> {
         if self.dim != 2 && self.dim != 3 {
             return Err(MeshError::BadDimension(self.dim));
         }
@@ -216,11 +229,12 @@ impl Mesh {
         // (A short-circuiting `position_first` per element was ~30x slower.)
         use rayon::prelude::*;
         const CHUNK: usize = 1 << 16;
-        let all_finite = self
-            .vertices
-            .par_chunks(CHUNK)
-            .all(|c| c.iter().fold(true, |ok, x| ok & x.is_finite()));
-        if !all_finite {
+        let all_finite = !finite
+            || self
+                .vertices
+                .par_chunks(CHUNK)
+                .all(|c| c.iter().fold(true, |ok, x| ok & x.is_finite()));
+        if finite && !all_finite {
             let pos = self
                 .vertices
                 .iter()

@@ -315,9 +315,13 @@ impl std::fmt::Display for Format {
     }
 }
 
-/// Options of [`read_mesh`] (room for later ones).
+/// Options of [`read_mesh`].
 #[derive(Default, Clone, Debug)]
-pub struct ReadOptions {}
+pub struct ReadOptions {
+    /// Accept NaN and infinite vertex coordinates (for `remove-nan`); by default they
+    /// are an error at their line.
+    pub allow_non_finite: bool,
+}
 
 /// Options of [`write_mesh`], as PyMesh's `save_mesh`.
 ///
@@ -410,7 +414,11 @@ pub fn read(
         Format::Drc => Data::Mesh(drc::read(bytes, opts, i)?),
     };
     if let Data::Mesh(m) = &data {
-        m.validate()?;
+        if opts.allow_non_finite {
+            m.validate_allowing_non_finite()?;
+        } else {
+            m.validate()?;
+        }
     }
     Ok((data, info))
 }
@@ -582,6 +590,88 @@ mod tests {
         for &f in Format::all() {
             let e = read(b"", f, &ReadOptions::default(), &no_siblings).unwrap_err();
             assert_eq!(e.to_string(), "empty file");
+        }
+    }
+}
+
+#[cfg(test)]
+mod non_finite_tests {
+    use super::*;
+
+    /// Every mesh format accepts NaN/infinite coordinates only when asked to. Files are
+    /// written with sentinel coordinates (12345.5, 23456.5) whose text or bytes are then
+    /// replaced by NaN and infinity (writers refuse non-finite meshes).
+    #[test]
+    fn allow_non_finite_reads_them_back() {
+        let mut m = Mesh::from_faces(
+            3,
+            vec![0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0],
+            vec![0, 2, 1, 0, 1, 3, 1, 2, 3, 0, 3, 2],
+            3,
+        )
+        .unwrap();
+        m.vertices[4] = 12345.5;
+        m.vertices[9] = 23456.5;
+        let lenient = ReadOptions {
+            allow_non_finite: true,
+        };
+        fn replace(b: &[u8], from: &[u8], to: &[u8]) -> Vec<u8> {
+            let mut out = Vec::new();
+            let mut i = 0;
+            while i < b.len() {
+                if b[i..].starts_with(from) {
+                    out.extend_from_slice(to);
+                    i += from.len();
+                } else {
+                    out.push(b[i]);
+                    i += 1;
+                }
+            }
+            out
+        }
+        for (format, ascii, float) in [
+            (Format::Obj, true, false),
+            (Format::Off, true, false),
+            (Format::Ply, true, false),
+            (Format::Ply, false, false),
+            (Format::Stl, true, true),
+            (Format::Stl, false, true),
+            (Format::Msh, true, false),
+            (Format::Msh, false, false),
+            (Format::Medit, true, false),
+            (Format::Meshb, false, false),
+        ] {
+            let opts = WriteOptions {
+                ascii,
+                float,
+                ..WriteOptions::default()
+            };
+            let mut bytes = Vec::new();
+            write_mesh(&mut bytes, &m, format, &opts).unwrap();
+            let bytes = if ascii {
+                let b = replace(&bytes, b"12345.5", b"nan");
+                replace(&b, b"23456.5", b"inf")
+            } else if float {
+                let b = replace(&bytes, &12345.5f32.to_le_bytes(), &f32::NAN.to_le_bytes());
+                replace(&b, &23456.5f32.to_le_bytes(), &f32::INFINITY.to_le_bytes())
+            } else {
+                let b = replace(&bytes, &12345.5f64.to_le_bytes(), &f64::NAN.to_le_bytes());
+                replace(&b, &23456.5f64.to_le_bytes(), &f64::INFINITY.to_le_bytes())
+            };
+            assert!(
+                read_mesh(&bytes, format, &ReadOptions::default()).is_err(),
+                "{format} {ascii}: strict read accepted a NaN"
+            );
+            let (back, _) = read_mesh(&bytes, format, &lenient)
+                .unwrap_or_else(|e| panic!("{format} {ascii}: {e}"));
+            let nan = back.vertices.iter().filter(|x| x.is_nan()).count();
+            let inf = back.vertices.iter().filter(|x| x.is_infinite()).count();
+            assert!(
+                nan >= 1 && inf >= 1,
+                "{format} {ascii}: {:?}",
+                back.vertices
+            );
+            assert_eq!(back.num_faces(), 4, "{format} {ascii}");
         }
     }
 }

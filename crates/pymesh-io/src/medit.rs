@@ -36,8 +36,8 @@ use rayon::prelude::*;
 use crate::error::{IoError, quote};
 use crate::poly::{Polygons, spread_rows};
 use crate::text::{
-    Lexer, check_no_nul, coord, parse_f64, parse_i64, push_int, push_num, push_uint, strip_bom,
-    write_rows,
+    Lexer, check_no_nul, coord_or_any, parse_f64, parse_i64, push_int, push_num, push_uint,
+    strip_bom, write_rows,
 };
 use crate::{ReadInfo, ReadOptions, WriteOptions};
 
@@ -340,11 +340,7 @@ fn ascii_ref(lx: &mut Lexer, kw: &str) -> Result<f64, IoError> {
     }
 }
 
-pub(crate) fn read(
-    bytes: &[u8],
-    _opts: &ReadOptions,
-    info: &mut ReadInfo,
-) -> Result<Mesh, IoError> {
+pub(crate) fn read(bytes: &[u8], opts: &ReadOptions, info: &mut ReadInfo) -> Result<Mesh, IoError> {
     let b = strip_bom(bytes);
     check_no_nul(b, "MEDIT")?;
     let mut lx = Lexer::new(b, true);
@@ -397,7 +393,8 @@ pub(crate) fn read(
                                 format!("unexpected end of file: Vertices says {n}, found {i}"),
                             )
                         })?;
-                        s.verts.push(coord(c.s, c.line)?);
+                        s.verts
+                            .push(coord_or_any(c.s, c.line, opts.allow_non_finite)?);
                     }
                     s.vrefs.push(ascii_ref(&mut lx, "Vertices")?);
                 }
@@ -633,7 +630,7 @@ const CHUNK: usize = 1 << 14;
 
 pub(crate) fn read_binary(
     bytes: &[u8],
-    _opts: &ReadOptions,
+    opts: &ReadOptions,
     info: &mut ReadInfo,
 ) -> Result<Mesh, IoError> {
     if bytes.len() < 8 {
@@ -727,7 +724,7 @@ pub(crate) fn read_binary(
                         {
                             for o in v.iter_mut() {
                                 let x = r.real_at(at)?;
-                                if !x.is_finite() {
+                                if !x.is_finite() && !opts.allow_non_finite {
                                     return Err(IoError::binary(
                                         at as u64,
                                         format!(

@@ -296,6 +296,8 @@ struct Cur<'a> {
     pos: usize,
     /// Errors give byte offsets (binary files) or lines (ASCII files).
     binary: bool,
+    /// Accept non-finite node coordinates ([`ReadOptions::allow_non_finite`]).
+    any: bool,
 }
 
 #[inline]
@@ -418,7 +420,7 @@ impl<'a> Cur<'a> {
     fn coord(&mut self) -> Result<f64, IoError> {
         let (t, at) = self.expect("a node coordinate")?;
         match parse_f64(t) {
-            Some(v) if v.is_finite() => Ok(v),
+            Some(v) if v.is_finite() || self.any => Ok(v),
             _ => coord(t, self.line_of(at)),
         }
     }
@@ -874,7 +876,7 @@ impl<'a> Reader<'a> {
             for (k, r) in data.chunks_exact(28).enumerate() {
                 let id = le_i32(r, 0);
                 let (x, y, z) = (le_f64(r, 4), le_f64(r, 12), le_f64(r, 20));
-                if id < 0 || !(x.is_finite() & y.is_finite() & z.is_finite()) {
+                if id < 0 || !(c.any || x.is_finite() & y.is_finite() & z.is_finite()) {
                     let off = (start + k * 28) as u64;
                     return Err(IoError::binary(
                         off,
@@ -972,7 +974,7 @@ impl<'a> Reader<'a> {
                 {
                     let id = le_size(t, 0, sz);
                     let (x, y, z) = (le_f64(r, 0), le_f64(r, 8), le_f64(r, 16));
-                    if !(x.is_finite() & y.is_finite() & z.is_finite()) {
+                    if !(c.any || x.is_finite() & y.is_finite() & z.is_finite()) {
                         return Err(IoError::binary(
                             (cstart + k * per * 8) as u64,
                             format!("node {id} has a non-finite coordinate ({x}, {y}, {z})"),
@@ -1557,17 +1559,14 @@ fn fill(raw: Raw, rows: usize, lookup: impl Fn(u64) -> Option<(usize, usize)>) -
     Ok((name, w, vals, stray))
 }
 
-pub(crate) fn read(
-    bytes: &[u8],
-    _opts: &ReadOptions,
-    info: &mut ReadInfo,
-) -> Result<Mesh, IoError> {
+pub(crate) fn read(bytes: &[u8], opts: &ReadOptions, info: &mut ReadInfo) -> Result<Mesh, IoError> {
     let b = strip_bom(bytes);
     let mut r = Reader {
         c: Cur {
             b,
             pos: 0,
             binary: false,
+            any: opts.allow_non_finite,
         },
         v41: false,
         sz: 8,

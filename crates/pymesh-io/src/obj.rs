@@ -22,7 +22,8 @@ use pymesh_core::Mesh;
 use crate::error::{IoError, quote};
 use crate::poly::Polygons;
 use crate::text::{
-    check_no_nul, coord, is_space, parse_i64, push_num, push_uint, strip_bom, tokens, write_rows,
+    check_no_nul, coord, coord_or_any, is_space, parse_i64, push_num, push_uint, strip_bom, tokens,
+    write_rows,
 };
 use crate::{ReadInfo, ReadOptions, WriteOptions};
 
@@ -386,6 +387,7 @@ fn parse_chunk(
     before: Scan,
     dim: Option<(usize, usize)>,
     verts: &mut [f64],
+    any: bool,
 ) -> Result<Part, IoError> {
     let mut lines = Lines {
         b: text,
@@ -413,7 +415,7 @@ fn parse_chunk(
                 let mut xyz = [0.0f64; 3];
                 for t in toks {
                     if n < 3 {
-                        xyz[n] = coord(t, line)?;
+                        xyz[n] = coord_or_any(t, line, any)?;
                     }
                     n += 1;
                 }
@@ -699,16 +701,17 @@ thread_local! {
 /// chunk's `v`/`vt`/`vn` statements and lines, so that the second can parse every
 /// chunk on its own with the exact indices, line numbers and vertex slots a
 /// sequential parse would have. The first error in file order is reported.
-pub(crate) fn read(
-    bytes: &[u8],
-    _opts: &ReadOptions,
-    info: &mut ReadInfo,
-) -> Result<Mesh, IoError> {
-    read_chunked(bytes, info, CHUNK_BYTES)
+pub(crate) fn read(bytes: &[u8], opts: &ReadOptions, info: &mut ReadInfo) -> Result<Mesh, IoError> {
+    read_chunked(bytes, info, CHUNK_BYTES, opts.allow_non_finite)
 }
 
 /// [`read`] with chunks of about `chunk` bytes (the tests vary it).
-fn read_chunked(bytes: &[u8], info: &mut ReadInfo, chunk: usize) -> Result<Mesh, IoError> {
+fn read_chunked(
+    bytes: &[u8],
+    info: &mut ReadInfo,
+    chunk: usize,
+    any: bool,
+) -> Result<Mesh, IoError> {
     use rayon::prelude::*;
     let b = strip_bom(bytes);
     check_no_nul(b, "OBJ")?;
@@ -766,7 +769,7 @@ fn read_chunked(bytes: &[u8], info: &mut ReadInfo, chunk: usize) -> Result<Mesh,
             .par_iter()
             .zip(befores)
             .zip(slices)
-            .map(|((t, before), slice)| parse_chunk(t, before, dim, slice))
+            .map(|((t, before), slice)| parse_chunk(t, before, dim, slice, any))
             .collect()
     };
     let mut polys = Polygons::new();
@@ -992,10 +995,10 @@ mod tests {
         let before = ONE_PASS.with(|h| h.get());
         for t in &texts {
             let mut i0 = ReadInfo::default();
-            let want = read_chunked(t.as_bytes(), &mut i0, usize::MAX);
+            let want = read_chunked(t.as_bytes(), &mut i0, usize::MAX, false);
             for size in [1, 5, 17, 64, 300] {
                 let mut i1 = ReadInfo::default();
-                let got = read_chunked(t.as_bytes(), &mut i1, size);
+                let got = read_chunked(t.as_bytes(), &mut i1, size, false);
                 match (&want, &got) {
                     (Ok(a), Ok(b)) => {
                         assert_eq!(a, b, "size {size}");

@@ -18,7 +18,7 @@ use pymesh_core::{Domain, Mesh};
 
 use crate::error::{IoError, quote};
 use crate::poly::{Polygons, spread_rows};
-use crate::text::{Lexer, coord, number, parse_i64, strip_bom};
+use crate::text::{Lexer, coord_or_any, number, parse_i64, strip_bom};
 use crate::text::{push_num, push_uint, write_rows};
 use crate::{ReadInfo, ReadOptions, WriteOptions};
 
@@ -75,11 +75,7 @@ fn count(lx: &mut Lexer, what: &str) -> Result<usize, IoError> {
 /// Colour channel names for 3 or 4 values.
 const RGBA: [&str; 4] = ["red", "green", "blue", "alpha"];
 
-pub(crate) fn read(
-    bytes: &[u8],
-    _opts: &ReadOptions,
-    info: &mut ReadInfo,
-) -> Result<Mesh, IoError> {
+pub(crate) fn read(bytes: &[u8], opts: &ReadOptions, info: &mut ReadInfo) -> Result<Mesh, IoError> {
     let b = strip_bom(bytes);
     let mut lx = Lexer::new(b, true);
     let head = lx
@@ -145,12 +141,12 @@ pub(crate) fn read(
             wrapped
         };
         let line = t0.line;
-        verts.push(coord(t0.s, line)?);
+        verts.push(coord_or_any(t0.s, line, opts.allow_non_finite)?);
         let mut rest = [0.0f64; 16];
         for k in 1..total {
             let t = lx.expect("a vertex coordinate")?;
             let v = if k < 3 {
-                coord(t.s, t.line)?
+                coord_or_any(t.s, t.line, opts.allow_non_finite)?
             } else {
                 number(t.s, t.line)?
             };

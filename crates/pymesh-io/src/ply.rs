@@ -441,16 +441,13 @@ fn ascii_record_error(
     )
 }
 
-pub(crate) fn read(
-    bytes: &[u8],
-    _opts: &ReadOptions,
-    info: &mut ReadInfo,
-) -> Result<Mesh, IoError> {
-    read_with(bytes, info, true)
+pub(crate) fn read(bytes: &[u8], opts: &ReadOptions, info: &mut ReadInfo) -> Result<Mesh, IoError> {
+    read_with(bytes, info, true, opts.allow_non_finite)
 }
 
-/// [`read`], with the binary fast path allowed or not (the tests compare both).
-fn read_with(bytes: &[u8], info: &mut ReadInfo, fast: bool) -> Result<Mesh, IoError> {
+/// [`read`], with the binary fast path allowed or not (the tests compare both); `any`
+/// accepts non-finite coordinates (the fast path, which rejects them, then falls back).
+fn read_with(bytes: &[u8], info: &mut ReadInfo, fast: bool, any: bool) -> Result<Mesh, IoError> {
     let b = strip_bom(bytes);
     let first = b.split(|&c| c == b'\n').next().unwrap_or(b"");
     if first.trim_ascii_end() != b"ply" {
@@ -510,7 +507,7 @@ fn read_with(bytes: &[u8], info: &mut ReadInfo, fast: bool) -> Result<Mesh, IoEr
         }
     }
 
-    if fast && let Some(mesh) = crate::ply_fast::read(b, body_start, &header, info) {
+    if fast && let Some(mesh) = crate::ply_fast::read(b, body_start, &header, info, any) {
         return Ok(mesh);
     }
     let mut elements: Vec<Element> = Vec::new();
@@ -539,7 +536,10 @@ fn read_with(bytes: &[u8], info: &mut ReadInfo, fast: bool) -> Result<Mesh, IoEr
         } else {
             Vec::new()
         };
-        let checks = checks_for(e, nv_known);
+        let mut checks = checks_for(e, nv_known);
+        if any {
+            checks.coords.clear();
+        }
         if header.encoding == Encoding::Ascii {
             for r in 0..e.count {
                 let (line, text) = lines.next_nonblank().ok_or_else(|| {
@@ -1328,8 +1328,8 @@ mod tests {
     /// same error.
     fn same_both_ways(b: &[u8]) -> bool {
         let (mut i1, mut i2) = (ReadInfo::default(), ReadInfo::default());
-        let fast = read_with(b, &mut i1, true);
-        let slow = read_with(b, &mut i2, false);
+        let fast = read_with(b, &mut i1, true, false);
+        let slow = read_with(b, &mut i2, false, false);
         match (fast, slow) {
             (Ok(f), Ok(s)) => {
                 assert_eq!(f, s);

@@ -124,11 +124,12 @@ pub(crate) fn read(
     body_start: usize,
     header: &Header,
     info: &mut ReadInfo,
+    any: bool,
 ) -> Option<Mesh> {
     let big = match header.encoding {
         Encoding::BinaryLittleEndian => false,
         Encoding::BinaryBigEndian => true,
-        Encoding::Ascii => return read_ascii(&b[body_start..], header, info),
+        Encoding::Ascii => return read_ascii(&b[body_start..], header, info, any),
     };
     let elements: Vec<_> = header.elements.values().collect();
     let (ve, fe) = match elements.as_slice() {
@@ -160,7 +161,7 @@ pub(crate) fn read(
             for (o, r) in out.chunks_exact_mut(dim).zip(recs.chunks_exact(vsize)) {
                 for (o, f) in o.iter_mut().zip(&coords) {
                     let v = get(&r[f.offset..], f.ty, big);
-                    if !v.is_finite() {
+                    if !v.is_finite() && !any {
                         return false;
                     }
                     *o = v;
@@ -304,7 +305,7 @@ pub(crate) fn read(
 /// scalars then faces whose index list has one length (3 or 4). Line-aligned chunks
 /// are parsed in parallel into the final arrays; any anomaly (a bad token, a wrong
 /// count, extra lines) sends the file to the general loop, which names the line.
-fn read_ascii(body: &[u8], header: &Header, info: &mut ReadInfo) -> Option<Mesh> {
+fn read_ascii(body: &[u8], header: &Header, info: &mut ReadInfo, any: bool) -> Option<Mesh> {
     let elements: Vec<_> = header.elements.values().collect();
     let (ve, fe) = match elements.as_slice() {
         [v] if v.name == "vertex" => (*v, None),
@@ -457,7 +458,7 @@ fn read_ascii(body: &[u8], header: &Header, info: &mut ReadInfo) -> Option<Mesh>
                         return false;
                     };
                     if let Some(c) = coords.iter().position(|&c| c == j) {
-                        if !x.is_finite() {
+                        if !x.is_finite() && !any {
                             return false;
                         }
                         v[c] = x;

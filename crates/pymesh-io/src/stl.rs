@@ -86,21 +86,18 @@ fn welded(keys: &(impl Corners<Key> + ?Sized), info: &mut ReadInfo) -> Result<Me
     })
 }
 
-pub(crate) fn read(
-    bytes: &[u8],
-    _opts: &ReadOptions,
-    info: &mut ReadInfo,
-) -> Result<Mesh, IoError> {
+pub(crate) fn read(bytes: &[u8], opts: &ReadOptions, info: &mut ReadInfo) -> Result<Mesh, IoError> {
+    let any = opts.allow_non_finite;
     if is_binary_by_size(bytes) || !is_ascii(strip_bom(bytes)) {
         info.encoding = "binary";
-        read_binary(bytes, info)
+        read_binary(bytes, info, any)
     } else {
         info.encoding = "ascii";
-        read_ascii(strip_bom(bytes), info)
+        read_ascii(strip_bom(bytes), info, any)
     }
 }
 
-fn read_binary(b: &[u8], info: &mut ReadInfo) -> Result<Mesh, IoError> {
+fn read_binary(b: &[u8], info: &mut ReadInfo, any: bool) -> Result<Mesh, IoError> {
     if b.len() < HEADER {
         return Err(IoError::binary(
             b.len() as u64,
@@ -136,7 +133,7 @@ fn read_binary(b: &[u8], info: &mut ReadInfo) -> Result<Mesh, IoError> {
                 for k in 0..9 {
                     let at = 12 + 4 * k;
                     let x = f32::from_le_bytes([rec[at], rec[at + 1], rec[at + 2], rec[at + 3]]);
-                    if !x.is_finite() {
+                    if !x.is_finite() && !any {
                         let i = chunk * FACETS + j;
                         return Err(IoError::binary(
                             (HEADER + i * RECORD + at) as u64,
@@ -188,7 +185,7 @@ fn keyword(lx: &mut Lexer, kw: &str) -> Result<usize, IoError> {
     Ok(t.line)
 }
 
-fn read_ascii(b: &[u8], info: &mut ReadInfo) -> Result<Mesh, IoError> {
+fn read_ascii(b: &[u8], info: &mut ReadInfo, any: bool) -> Result<Mesh, IoError> {
     let mut lx = Lexer::new(b, false);
     let mut keys: Vec<Key> = Vec::new();
     let mut solids = 0usize;
@@ -245,7 +242,7 @@ fn read_ascii(b: &[u8], info: &mut ReadInfo) -> Result<Mesh, IoError> {
                 for c in &mut p {
                     let t = lx.expect("a vertex coordinate")?;
                     *c = match parse_f32(t.s) {
-                        Some(v) if v.is_finite() => v,
+                        Some(v) if v.is_finite() || any => v,
                         Some(_) => {
                             return Err(IoError::parse(
                                 t.line,

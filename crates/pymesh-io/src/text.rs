@@ -88,6 +88,15 @@ pub(crate) fn coord(tok: &[u8], line: usize) -> Result<f64, IoError> {
     }
 }
 
+/// A coordinate, finite unless `any` (then NaN and infinities are accepted).
+pub(crate) fn coord_or_any(tok: &[u8], line: usize, any: bool) -> Result<f64, IoError> {
+    if any {
+        number(tok, line)
+    } else {
+        coord(tok, line)
+    }
+}
+
 /// A number that may be anything `f64` can hold (colours, normals...).
 pub(crate) fn number(tok: &[u8], line: usize) -> Result<f64, IoError> {
     parse_f64(tok)

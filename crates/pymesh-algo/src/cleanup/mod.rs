@@ -10,6 +10,7 @@ pub mod duplicated_vertices;
 pub mod fix;
 pub mod isolated;
 pub mod merge;
+pub mod nan;
 pub mod obtuse;
 pub mod separate;
 pub mod submesh;
@@ -25,6 +26,7 @@ pub use duplicated_vertices::{remove_duplicated_vertices, remove_duplicated_vert
 pub use fix::{Detail, FixHooks, fix_mesh, fix_mesh_with};
 pub use isolated::{remove_isolated_vertices, remove_isolated_vertices_raw, tet_boundary};
 pub use merge::merge_meshes;
+pub use nan::{RemoveNanInfo, remove_nan};
 pub use obtuse::{ObtuseInfo, remove_obtuse_triangles, remove_obtuse_triangles_raw};
 pub use separate::{Connectivity, separate_mesh};
 pub use submesh::submesh;
