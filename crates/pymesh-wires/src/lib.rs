@@ -16,6 +16,7 @@ pub mod from_mesh;
 pub mod inflate;
 pub mod network;
 pub mod parameters;
+pub mod periodic;
 pub mod symmetry;
 pub mod tile;
 

@@ -384,3 +384,45 @@ fn seg_dist(p: [f64; 3], a: [f64; 3], b: [f64; 3]) -> f64 {
     ];
     (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]).sqrt()
 }
+
+#[test]
+fn periodic_cells_inflate_and_invalid_is_rejected() {
+    let Some(bad) = read("invalid.wire") else {
+        return;
+    };
+    let e = pymesh_wires::periodic::inflate_periodic(
+        &bad,
+        &Thickness::Uniform(0.05),
+        &Default::default(),
+    )
+    .unwrap_err();
+    assert!(matches!(e, pymesh_wires::WireError::NotPeriodic(_)));
+    assert!(
+        e.to_string()
+            .contains("96 edge(s) lie in a face of the cell"),
+        "{e}"
+    );
+    for (name, t) in [
+        ("brick5.wire", 0.3),
+        ("pattern0746.wire", 0.04),
+        ("diamond.wire", 0.2),
+    ] {
+        let n = read(name).unwrap();
+        let (m, info) = pymesh_wires::periodic::inflate_periodic(
+            &n,
+            &Thickness::Uniform(t),
+            &Default::default(),
+        )
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_valid(&m, name);
+        assert!(info.num_boundary_faces > 0, "{name}");
+        let (lo, hi) = n.bbox().unwrap();
+        let (mlo, mhi) = m.bbox().unwrap();
+        for a in 0..3 {
+            assert!(
+                mlo[a] >= lo[a] && mhi[a] <= hi[a],
+                "{name}: outside the cell"
+            );
+        }
+    }
+}
