@@ -64,6 +64,9 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand retriangulate 'Refine a planar triangle mesh under an area bound (PyMesh''s retriangulate.py)'
             cand minkowski 'Minkowski sum of a closed mesh with a polyline, exactly'
             cand hull 'Exact convex hull (2D or 3D) of a mesh''s vertices or a point set'
+            cand wire 'Wire networks: info, trim, scale, center, symmetry orbits, from-mesh'
+            cand inflate 'Inflate a wire network into a closed triangle mesh (Hart''s joints and pipes)'
+            cand tile 'Tile a wire pattern over a box or a guide mesh; --inflate to get the mesh'
             cand completions 'Print a shell completion script (generates completions/)'
             cand man 'Write man pages into a directory (generates man/)'
             cand help 'Print this message or the help of the given subcommand(s)'
@@ -1209,6 +1212,244 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand -V 'Print version'
             cand --version 'Print version'
         }
+        &'pymesh;wire'= {
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help'
+            cand --help 'Print help'
+            cand -V 'Print version'
+            cand --version 'Print version'
+            cand info 'Counts, bbox, centroid, lengths, valences and components as JSON on stdout'
+            cand trim 'Remove dangling edges repeatedly (PyMesh''s trim), then unused vertices'
+            cand scale 'Scale by one factor or one per axis'
+            cand center 'Translate the bounding-box centre to the origin'
+            cand symmetry 'Symmetry orbits (reflective and cubic, vertex and edge) and DOF counts as JSON'
+            cand from-mesh 'A mesh''s edge graph, or with --dual its element adjacency graph (mesh_to_wire.py)'
+            cand help 'Print this message or the help of the given subcommand(s)'
+        }
+        &'pymesh;wire;info'= {
+            cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --pretty 'Pretty-print the JSON'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help'
+            cand --help 'Print help'
+            cand -V 'Print version'
+            cand --version 'Print version'
+        }
+        &'pymesh;wire;trim'= {
+            cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
+            cand -o 'Output file, `-` for stdout. Written atomically'
+            cand --output 'Output file, `-` for stdout. Written atomically'
+            cand -f 'Output format (default: from the output extension; required for stdout)'
+            cand --format 'Output format (default: from the output extension; required for stdout)'
+            cand --quantization 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)'
+            cand --msh-version 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1'
+            cand --report 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)'
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --ascii 'Write the text encoding of a format that has a binary one (PLY, STL)'
+            cand --float 'Write 32-bit floats instead of doubles'
+            cand --pretty 'Pretty-print the report'
+            cand --timings 'Add timings (seconds) to the report; off by default so reports are reproducible'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help'
+            cand --help 'Print help'
+            cand -V 'Print version'
+            cand --version 'Print version'
+        }
+        &'pymesh;wire;scale'= {
+            cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
+            cand -o 'Output file, `-` for stdout. Written atomically'
+            cand --output 'Output file, `-` for stdout. Written atomically'
+            cand -f 'Output format (default: from the output extension; required for stdout)'
+            cand --format 'Output format (default: from the output extension; required for stdout)'
+            cand --quantization 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)'
+            cand --msh-version 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1'
+            cand --report 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)'
+            cand --factor 'One factor, or one per axis'
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --ascii 'Write the text encoding of a format that has a binary one (PLY, STL)'
+            cand --float 'Write 32-bit floats instead of doubles'
+            cand --pretty 'Pretty-print the report'
+            cand --timings 'Add timings (seconds) to the report; off by default so reports are reproducible'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help'
+            cand --help 'Print help'
+            cand -V 'Print version'
+            cand --version 'Print version'
+        }
+        &'pymesh;wire;center'= {
+            cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
+            cand -o 'Output file, `-` for stdout. Written atomically'
+            cand --output 'Output file, `-` for stdout. Written atomically'
+            cand -f 'Output format (default: from the output extension; required for stdout)'
+            cand --format 'Output format (default: from the output extension; required for stdout)'
+            cand --quantization 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)'
+            cand --msh-version 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1'
+            cand --report 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)'
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --ascii 'Write the text encoding of a format that has a binary one (PLY, STL)'
+            cand --float 'Write 32-bit floats instead of doubles'
+            cand --pretty 'Pretty-print the report'
+            cand --timings 'Add timings (seconds) to the report; off by default so reports are reproducible'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help'
+            cand --help 'Print help'
+            cand -V 'Print version'
+            cand --version 'Print version'
+        }
+        &'pymesh;wire;symmetry'= {
+            cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --pretty 'Pretty-print the JSON'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help'
+            cand --help 'Print help'
+            cand -V 'Print version'
+            cand --version 'Print version'
+        }
+        &'pymesh;wire;from-mesh'= {
+            cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
+            cand -o 'Output file, `-` for stdout. Written atomically'
+            cand --output 'Output file, `-` for stdout. Written atomically'
+            cand -f 'Output format (default: from the output extension; required for stdout)'
+            cand --format 'Output format (default: from the output extension; required for stdout)'
+            cand --quantization 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)'
+            cand --msh-version 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1'
+            cand --report 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)'
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --ascii 'Write the text encoding of a format that has a binary one (PLY, STL)'
+            cand --float 'Write 32-bit floats instead of doubles'
+            cand --pretty 'Pretty-print the report'
+            cand --timings 'Add timings (seconds) to the report; off by default so reports are reproducible'
+            cand -d 'The dual graph: element centroids joined across shared sides'
+            cand --dual 'The dual graph: element centroids joined across shared sides'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help'
+            cand --help 'Print help'
+            cand -V 'Print version'
+            cand --version 'Print version'
+        }
+        &'pymesh;wire;help'= {
+            cand info 'Counts, bbox, centroid, lengths, valences and components as JSON on stdout'
+            cand trim 'Remove dangling edges repeatedly (PyMesh''s trim), then unused vertices'
+            cand scale 'Scale by one factor or one per axis'
+            cand center 'Translate the bounding-box centre to the origin'
+            cand symmetry 'Symmetry orbits (reflective and cubic, vertex and edge) and DOF counts as JSON'
+            cand from-mesh 'A mesh''s edge graph, or with --dual its element adjacency graph (mesh_to_wire.py)'
+            cand help 'Print this message or the help of the given subcommand(s)'
+        }
+        &'pymesh;wire;help;info'= {
+        }
+        &'pymesh;wire;help;trim'= {
+        }
+        &'pymesh;wire;help;scale'= {
+        }
+        &'pymesh;wire;help;center'= {
+        }
+        &'pymesh;wire;help;symmetry'= {
+        }
+        &'pymesh;wire;help;from-mesh'= {
+        }
+        &'pymesh;wire;help;help'= {
+        }
+        &'pymesh;inflate'= {
+            cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
+            cand -o 'Output file, `-` for stdout. Written atomically'
+            cand --output 'Output file, `-` for stdout. Written atomically'
+            cand -f 'Output format (default: from the output extension; required for stdout)'
+            cand --format 'Output format (default: from the output extension; required for stdout)'
+            cand --quantization 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)'
+            cand --msh-version 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1'
+            cand --report 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)'
+            cand -t 'Uniform thickness (a diameter)'
+            cand --thickness 'Uniform thickness (a diameter)'
+            cand --thickness-file 'One thickness per vertex (or per edge with --per-edge): .txt/.csv numbers or .dmat'
+            cand --parameters 'PyMesh''s parameters: a modifier or DOF JSON (thickness/offset per symmetry orbit)'
+            cand --profile 'Sides of the regular cross-section polygon (3D networks)'
+            cand --refine-order 'Subdivision steps after inflation'
+            cand --refine-method 'Subdivision scheme'
+            cand --pipe-aspect 'Pipe segments are about ASPECT × thickness long (PyMesh''s aspect_max; 0: one segment)'
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --ascii 'Write the text encoding of a format that has a binary one (PLY, STL)'
+            cand --float 'Write 32-bit floats instead of doubles'
+            cand --pretty 'Pretty-print the report'
+            cand --timings 'Add timings (seconds) to the report; off by default so reports are reproducible'
+            cand --per-vertex '--thickness-file holds one value per vertex (the default)'
+            cand --per-edge '--thickness-file holds one value per edge'
+            cand --periodic 'Inflate a periodic unit cell and clip it to its bounding box'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help (see more with ''--help'')'
+            cand --help 'Print help (see more with ''--help'')'
+            cand -V 'Print version'
+            cand --version 'Print version'
+        }
+        &'pymesh;tile'= {
+            cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
+            cand -o 'Output file, `-` for stdout. Written atomically'
+            cand --output 'Output file, `-` for stdout. Written atomically'
+            cand -f 'Output format (default: from the output extension; required for stdout)'
+            cand --format 'Output format (default: from the output extension; required for stdout)'
+            cand --quantization 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)'
+            cand --msh-version 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1'
+            cand --report 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)'
+            cand --bbox 'The box: MIN then MAX corner (4 or 6 numbers)'
+            cand --reps 'Cells per axis (with --bbox)'
+            cand --guide-mesh 'A guide mesh: hexes or tets (3D), quads or triangles (2D)'
+            cand --parameters 'PyMesh''s parameters (modifier or DOF JSON) for the pattern'
+            cand --config 'A microstructure_gen.py config'
+            cand --inflate 'Inflate the tiling with this thickness (where no parameter applies)'
+            cand --profile 'Sides of the regular cross-section polygon (3D networks)'
+            cand --refine-order 'Subdivision steps after inflation'
+            cand --refine-method 'Subdivision scheme'
+            cand --pipe-aspect 'Pipe segments are about ASPECT × thickness long (PyMesh''s aspect_max; 0: one segment)'
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --ascii 'Write the text encoding of a format that has a binary one (PLY, STL)'
+            cand --float 'Write 32-bit floats instead of doubles'
+            cand --pretty 'Pretty-print the report'
+            cand --timings 'Add timings (seconds) to the report; off by default so reports are reproducible'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help (see more with ''--help'')'
+            cand --help 'Print help (see more with ''--help'')'
+            cand -V 'Print version'
+            cand --version 'Print version'
+        }
         &'pymesh;completions'= {
             cand -j 'Worker threads (default: all cores). Output is identical for any value'
             cand --threads 'Worker threads (default: all cores). Output is identical for any value'
@@ -1270,6 +1511,9 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand retriangulate 'Refine a planar triangle mesh under an area bound (PyMesh''s retriangulate.py)'
             cand minkowski 'Minkowski sum of a closed mesh with a polyline, exactly'
             cand hull 'Exact convex hull (2D or 3D) of a mesh''s vertices or a point set'
+            cand wire 'Wire networks: info, trim, scale, center, symmetry orbits, from-mesh'
+            cand inflate 'Inflate a wire network into a closed triangle mesh (Hart''s joints and pipes)'
+            cand tile 'Tile a wire pattern over a box or a guide mesh; --inflate to get the mesh'
             cand completions 'Print a shell completion script (generates completions/)'
             cand man 'Write man pages into a directory (generates man/)'
             cand help 'Print this message or the help of the given subcommand(s)'
@@ -1363,6 +1607,30 @@ set edit:completion:arg-completer[pymesh] = {|@words|
         &'pymesh;help;minkowski'= {
         }
         &'pymesh;help;hull'= {
+        }
+        &'pymesh;help;wire'= {
+            cand info 'Counts, bbox, centroid, lengths, valences and components as JSON on stdout'
+            cand trim 'Remove dangling edges repeatedly (PyMesh''s trim), then unused vertices'
+            cand scale 'Scale by one factor or one per axis'
+            cand center 'Translate the bounding-box centre to the origin'
+            cand symmetry 'Symmetry orbits (reflective and cubic, vertex and edge) and DOF counts as JSON'
+            cand from-mesh 'A mesh''s edge graph, or with --dual its element adjacency graph (mesh_to_wire.py)'
+        }
+        &'pymesh;help;wire;info'= {
+        }
+        &'pymesh;help;wire;trim'= {
+        }
+        &'pymesh;help;wire;scale'= {
+        }
+        &'pymesh;help;wire;center'= {
+        }
+        &'pymesh;help;wire;symmetry'= {
+        }
+        &'pymesh;help;wire;from-mesh'= {
+        }
+        &'pymesh;help;inflate'= {
+        }
+        &'pymesh;help;tile'= {
         }
         &'pymesh;help;completions'= {
         }

@@ -162,6 +162,15 @@ pub enum Command {
     /// Exact convex hull (2D or 3D) of a mesh's vertices or a point set.
     #[command(after_help = HULL_AFTER)]
     Hull(HullArgs),
+    /// Wire networks: info, trim, scale, center, symmetry orbits, from-mesh.
+    #[command(subcommand, after_help = crate::commands::wires::WIRE_AFTER)]
+    Wire(crate::commands::wires::Wire),
+    /// Inflate a wire network into a closed triangle mesh (Hart's joints and pipes).
+    #[command(after_help = crate::commands::wires::INFLATE_AFTER)]
+    Inflate(crate::commands::wires::InflateArgs),
+    /// Tile a wire pattern over a box or a guide mesh; --inflate to get the mesh.
+    #[command(after_help = crate::commands::wires::TILE_AFTER, allow_negative_numbers = true)]
+    Tile(crate::commands::wires::TileArgs),
     /// Print a shell completion script (generates completions/).
     #[command(hide = true)]
     Completions(CompletionsArgs),

@@ -13,6 +13,7 @@ mod info;
 mod planar;
 mod solid;
 mod triangulate;
+pub(crate) mod wires;
 
 use anyhow::{Context, Result};
 
@@ -66,6 +67,9 @@ pub fn run(cli: Cli) -> Result<Status> {
         Command::QuadToTri(args) => cleanup::quad_to_tri(g, args),
         Command::HexToTet(args) => cleanup::hex_to_tet(g, args),
         Command::TetToHex(args) => cleanup::tet_to_hex(g, args),
+        Command::Wire(w) => wires::wire(g, w),
+        Command::Inflate(args) => wires::inflate(g, args),
+        Command::Tile(args) => wires::tile_cmd(g, args),
         Command::Completions(args) => generated::completions(args),
         Command::Man(args) => generated::man(args),
     }

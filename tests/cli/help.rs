@@ -47,6 +47,15 @@ const COMMANDS: &[&[&str]] = &[
     &["hull"],
     &["triangulate"],
     &["retriangulate"],
+    &["wire"],
+    &["wire", "info"],
+    &["wire", "trim"],
+    &["wire", "scale"],
+    &["wire", "center"],
+    &["wire", "symmetry"],
+    &["wire", "from-mesh"],
+    &["inflate"],
+    &["tile"],
     &["completions"],
     &["man"],
 ];
@@ -87,7 +96,7 @@ fn listed(text: &str) -> Vec<String> {
 
 #[test]
 fn every_command_is_listed() {
-    for parent in [&[][..], &["generate"][..]] {
+    for parent in [&[][..], &["generate"][..], &["wire"][..]] {
         for name in listed(&help(parent)) {
             let mut path = parent.to_vec();
             path.push(name.as_str());

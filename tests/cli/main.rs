@@ -18,3 +18,4 @@ mod quality;
 mod roundtrip;
 mod solid;
 mod triangulate;
+mod wires;
