@@ -2087,6 +2087,109 @@ def add_hull(kind):
 for _kind in ("uniform", "sphere"):
     add_hull(_kind)
 
+
+# ----------------------------------------------------------------------------------------------
+# Wires (issue 10): pymesh inflate (Hart's joints and pipes, one closed mesh) of tiled lattices
+# against manifold3d's batch union of one cylinder per strut and one sphere per node, the only
+# other open route to a watertight lattice. The tiling is made (untimed) by `pymesh tile`.
+# ----------------------------------------------------------------------------------------------
+WIRE_CORPUS = os.environ.get("PYMESH_CORPUS", os.path.join(os.path.dirname(HERE), "..", "shared",
+                                                               "corpus"))
+WIRE_THICKNESS = 0.1      # on cells of size 1
+WIRE_SIDES = 4            # pymesh --profile and manifold3d's cylinder/sphere segments
+WIRE_TARGET = 100_000     # struts per second (issue 10)
+
+
+def _wire_lattice(pattern, n):
+    """`pymesh tile PATTERN --bbox 0 0 0 n n n --reps n n n` as a .wire, cached; (path, V, E)."""
+    src = os.path.join(WIRE_CORPUS, "wire", pattern + ".wire")
+    path = os.path.join(INPUTS, "wires_%s_%d.wire" % (pattern, n))
+    exe = find_pymesh(None)
+
+    def make(out):
+        subprocess.run([exe, "tile", src, "-o", out, "--bbox", "0", "0", "0", str(n), str(n), str(n),
+                        "--reps", str(n), str(n), str(n)], check=True, capture_output=True)
+    _cached(path, "v%s wires %s %d" % (INPUT_VERSION, pattern, n), make)
+    import numpy as np
+    V, E = [], []
+    with open(path) as fh:
+        for line in fh:
+            w = line.split()
+            if w and w[0] == "v":
+                V.append([float(x) for x in w[1:4]])
+            elif w and w[0] == "l":
+                E.append([int(w[1]) - 1, int(w[2]) - 1])
+    return path, np.array(V), np.array(E, dtype=np.int64)
+
+
+def _mf_lattice(p):
+    """manifold3d: Manifold.batch_boolean(Add) of a cylinder per edge and a sphere per vertex."""
+    import manifold3d as m3
+    import numpy as np
+    V, E, r = p["V"], p["E"], WIRE_THICKNESS / 2
+    parts = [m3.Manifold.sphere(r, WIRE_SIDES).translate(tuple(v)) for v in V]
+    for a, b in E:
+        d = V[b] - V[a]
+        h = float(np.linalg.norm(d))
+        z = d / h
+        x = np.cross(z, [1.0, 0.0, 0.0] if abs(z[0]) < 0.9 else [0.0, 1.0, 0.0])
+        x /= np.linalg.norm(x)
+        y = np.cross(z, x)
+        m = np.column_stack([x, y, z, V[a]])
+        parts.append(m3.Manifold.cylinder(h, r, r, WIRE_SIDES).transform(m))
+    return m3.Manifold.batch_boolean(parts, m3.OpType.Add).num_tri()
+
+
+def _verify_wires(p):
+    with open(p["report"]) as fh:
+        r = json.load(fh)
+    t = r["timings"]
+    genus = len(p["E"]) - len(p["V"]) + 1
+    p.setdefault("info", []).append(
+        "pymesh %d struts -> %d faces, genus %s (E-V+1 = %d), %d short edges; inflate %.4f s "
+        "(%.0f struts/s), total %.3f s" % (len(p["E"]), r["num_faces"], r["genus"], genus,
+                                            r["num_short_edges"], t["inflate"], t["struts_per_second"],
+                                            t["total"]))
+    if not r["closed"]:
+        return "pymesh's lattice is not closed"
+    if r["genus"] != genus:
+        return "genus %s, expected E - V + 1 = %d" % (r["genus"], genus)
+    return None
+
+
+def add_wires(pattern, n, quick, full_only=None):
+    def prep():
+        path, V, E = _wire_lattice(pattern, n)
+        return {"size": "%s %d^3 (%s struts)" % (pattern, n, human_count(len(E))), "path": path,
+                "V": V, "E": E, "elems": len(E), "bytes": os.path.getsize(path),
+                "out": workdir("wires_%s_%d.ply" % (pattern, n)),
+                "report": workdir("wires_%s_%d.json" % (pattern, n))}
+
+    register(Workload(
+        name="wires/%s-%dx%dx%d" % (pattern, n, n, n),
+        prepare=prep,
+        pymesh=lambda p: ["inflate", p["path"], "-o", p["out"], "-t", str(WIRE_THICKNESS),
+                          "--profile", str(WIRE_SIDES), "--pipe-aspect", "0", "--timings",
+                          "--report", p["report"]],
+        peers={"manifold3d": _mf_lattice},
+        elem_rate="strut",
+        report_time="inflate",
+        rate_target=(WIRE_TARGET, "issue 10: >= 100k struts/s"),
+        quick=quick,
+        full_only=full_only or {},
+        note="inflate the %d^3 tiling of corpus wire/%s.wire (cells of size 1, thickness %g, square "
+             "profile, one segment per pipe). pymesh: inflate LATTICE.wire -o M.ply (timed: the "
+             "inflation alone, from --timings); manifold3d: batch_boolean(Add) of a %d-segment "
+             "cylinder per strut and sphere per node, in memory. Target (issue 10): >= 100k "
+             "struts/s; brick5 8^3 <= 20 ms" % (n, pattern, WIRE_THICKNESS, WIRE_SIDES),
+        verify=_verify_wires,
+    ))
+
+
+add_wires("brick5", 8, True)
+add_wires("diamond", 8, True)
+add_wires("brick5", 30, False, {"manifold3d": "the union of 1.6M primitives takes minutes"})
+
 # ----------------------------------------------------------------------------------------------
 # Running and reporting
 # ----------------------------------------------------------------------------------------------

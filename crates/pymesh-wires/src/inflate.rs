@@ -225,6 +225,8 @@ struct Joint {
 }
 
 /// Offsets of the ends of one joint (step 2 of the method); `margin` relative to ρ_max.
+// Pairs (i, k) of ends index two rows of `d` at once: index loops read best.
+#[allow(clippy::needless_range_loop)]
 fn offsets(j: &Joint, margin: f64) -> Vec<f64> {
     let m = j.ends.len();
     let mg = margin * j.rho_max;
@@ -304,8 +306,8 @@ fn joints(
     let (labels, k) = uf.labels();
     let mut joints: Vec<Joint> = Vec::with_capacity(k);
     let mut slot = vec![usize::MAX; k];
-    for v in 0..nv {
-        let l = labels[v] as usize;
+    for (v, &l) in labels.iter().enumerate().take(nv) {
+        let l = l as usize;
         if slot[l] == usize::MAX {
             slot[l] = joints.len();
             joints.push(Joint {
@@ -512,7 +514,7 @@ pub fn inflate(
         pipe_of[e] = k;
     }
     // Joints: hull faces in global numbering; extra points get local numbers (patched).
-    let built: Vec<Result<(Vec<[f64; 3]>, Vec<u32>), WireError>> = joints
+    let built: Vec<Result<JointFaces, WireError>> = joints
         .par_iter()
         .enumerate()
         .filter(|(_, j)| !j.ends.is_empty() || j.members.len() > 1)
@@ -608,6 +610,9 @@ pub fn inflate(
     Ok((mesh, info))
 }
 
+/// A built joint: its extra points used, its faces (extra points flagged).
+type JointFaces = (Vec<[f64; 3]>, Vec<u32>);
+
 /// Joint-local numbers at or above this flag index the joint's extra points.
 const EXTRA_FLAG: u32 = 1 << 31;
 
@@ -652,7 +657,7 @@ fn build_joint(
     loop_base: &[u32],
     dim: usize,
     sides: usize,
-) -> Result<(Vec<[f64; 3]>, Vec<u32>), WireError> {
+) -> Result<JointFaces, WireError> {
     // Hull input: extra points, then each end's loop.
     let mut input: Vec<f64> = Vec::with_capacity((j.extra.len() + j.ends.len() * sides) * dim);
     for p in &j.extra {

@@ -295,10 +295,8 @@ impl Network {
             )));
         }
         let mut map = vec![u32::MAX; nv];
-        let mut next = 0u32;
-        for (i, _) in to_keep.iter().enumerate().filter(|(_, k)| **k) {
-            map[i] = next;
-            next += 1;
+        for (next, (i, _)) in to_keep.iter().enumerate().filter(|(_, k)| **k).enumerate() {
+            map[i] = next as u32;
         }
         let d = self.dim;
         let vertices: Vec<f64> = (0..nv)
