@@ -439,3 +439,42 @@ fn errors_are_clean() {
         assert_eq!(e.status.code(), Some(2));
     }
 }
+
+#[test]
+fn output_is_identical_for_any_thread_count() {
+    let Some(b) = wire("brick5.wire") else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let outs: Vec<Vec<u8>> = ["1", "2", "3"]
+        .iter()
+        .map(|j| {
+            let out = dir.path().join(format!("j{j}.ply"));
+            ok(&[
+                "-j",
+                j,
+                "tile",
+                s(&b),
+                "-o",
+                s(&out),
+                "--bbox",
+                "0",
+                "0",
+                "0",
+                "2",
+                "2",
+                "2",
+                "--reps",
+                "2",
+                "2",
+                "2",
+                "--inflate",
+                "0.1",
+                "--refine-order",
+                "1",
+            ]);
+            std::fs::read(&out).unwrap()
+        })
+        .collect();
+    assert!(outs.windows(2).all(|w| w[0] == w[1]));
+}
