@@ -19,3 +19,4 @@ mod roundtrip;
 mod solid;
 mod tetrahedralize;
 mod triangulate;
+mod wires;
