@@ -7,6 +7,7 @@ use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum};
 
 use crate::cli_boolean as cb;
 use crate::cli_cleanup as cc;
+use crate::cli_query as cq;
 use crate::cli_triangle as ct;
 
 const ABOUT: &str = "PyMesh's geometry-processing toolkit in one binary: mesh files in and out, \
@@ -162,6 +163,18 @@ pub enum Command {
     /// Exact convex hull (2D or 3D) of a mesh's vertices or a point set.
     #[command(after_help = HULL_AFTER)]
     Hull(HullArgs),
+    /// Generalised winding numbers of a mesh at query points (fast or --exact).
+    #[command(after_help = cq::WINDING_AFTER)]
+    Winding(cq::WindingArgs),
+    /// Squared distance, closest face and closest point of a mesh per query point.
+    #[command(after_help = cq::DISTANCE_AFTER)]
+    Distance(cq::DistanceArgs),
+    /// Planar cross-sections of a mesh as closed polylines.
+    #[command(after_help = cq::SLICE_AFTER, allow_negative_numbers = true)]
+    Slice(cq::SliceArgs),
+    /// Volume of the symmetric difference of two solids (sampled and exact).
+    #[command(after_help = cq::DIFF_AFTER)]
+    Diff(cq::DiffArgs),
     /// Print a shell completion script (generates completions/).
     #[command(hide = true)]
     Completions(CompletionsArgs),

@@ -6,6 +6,7 @@
 mod cli;
 mod cli_boolean;
 mod cli_cleanup;
+mod cli_query;
 mod cli_triangle;
 mod commands;
 mod io_plan;

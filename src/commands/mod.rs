@@ -11,6 +11,7 @@ mod highlight;
 mod hull;
 mod info;
 mod planar;
+mod query;
 mod solid;
 mod triangulate;
 
@@ -51,6 +52,10 @@ pub fn run(cli: Cli) -> Result<Status> {
         Command::Minkowski(args) => solid::minkowski(g, args),
         Command::Offset(args) => planar::offset(g, args),
         Command::Hull(args) => hull::run(g, args),
+        Command::Winding(args) => query::winding(g, args),
+        Command::Distance(args) => query::distance(g, args),
+        Command::Slice(args) => query::slice(g, args),
+        Command::Diff(args) => query::diff(g, args),
         Command::Triangulate(args) => triangulate::run(g, args),
         Command::Retriangulate(args) => triangulate::retriangulate(g, args),
         Command::Submesh(args) => cleanup::submesh(g, args),

@@ -35,6 +35,7 @@ mod obj;
 mod off;
 mod ply;
 mod ply_fast;
+mod points;
 mod poly;
 mod stl;
 mod tetgen;
@@ -42,6 +43,7 @@ mod text;
 mod wire;
 
 pub use error::IoError;
+pub use points::{read_point_list, write_csv, write_npy};
 pub use pymesh_core::{Matrix, Plc, WireNetwork};
 
 /// A file format.
