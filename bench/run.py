@@ -2087,6 +2087,156 @@ def add_hull(kind):
 for _kind in ("uniform", "sphere"):
     add_hull(_kind)
 
+# --- query/*: fast winding numbers, closest points, BVH build (issue 11) -----------------------
+QUERY_N = 1_000_000
+QUERY_MESHES = {"32k": (128, 128), "1M": TORUS_GRID}   # torus grids: 32,768 and 1,048,576 faces
+QUERY_R, QUERY_r = 1.0, 0.4
+
+
+def query_points(n=QUERY_N):
+    """(path, Q): n seeded points uniform in [-1.5, 1.5]² × [-0.5, 0.5], a binary .dmat, cached."""
+    import numpy as np
+    path = os.path.join(INPUTS, "query_points_%d.dmat" % n)
+
+    def make(path):
+        log("  generating %s ..." % os.path.basename(path))
+        rng = np.random.default_rng(11)
+        Q = rng.random((n, 3)) * [3.0, 3.0, 1.0] - [1.5, 1.5, 0.5]
+        _write_dmat(path, Q)
+
+    _cached(path, "v%s query %d" % (INPUT_VERSION, n), make)
+    with open(path, "rb") as fh:
+        fh.readline()
+        cols, rows = (int(x) for x in fh.readline().split())
+        Q = np.frombuffer(fh.read(), dtype="<f8").reshape(cols, rows).T.copy()
+    return path, Q
+
+
+def _query_prep(label, what, n=QUERY_N):
+    def prep():
+        grid = QUERY_MESHES[label]
+        mesh = torus_file("ply-binary", grid)
+        if grid not in _torus_cache:
+            _torus_cache[grid] = torus(*grid)
+        V, F = _torus_cache[grid]
+        qpath, Q = query_points(n)
+        return {"size": "%s q vs %s F" % (human_count(len(Q)), human_count(len(F))),
+                "mesh": mesh, "qpath": qpath, "V": V, "F": F, "Q": Q, "elems": len(Q),
+                "out": workdir("query_%s_%s.npy" % (what, label)),
+                "report": workdir("query_%s_%s.json" % (what, label))}
+    return prep
+
+
+def _torus_inside(Q):
+    import numpy as np
+    rho = np.hypot(Q[:, 0], Q[:, 1])
+    return (rho - QUERY_R) ** 2 + Q[:, 2] ** 2 < QUERY_r ** 2
+
+
+def _verify_winding(p):
+    import numpy as np
+    w = np.load(p["out"])
+    agree = float(np.mean((w > 0.5) == _torus_inside(p["Q"])))
+    with open(p["report"]) as fh:
+        t = json.load(fh)["timings"]
+    p.setdefault("info", []).append(
+        "pymesh inside=%d agree with the smooth torus=%.5f; build %.3f s, total compute %.3f s "
+        "(read %.3f)" % (int(np.sum(w > 0.5)), agree, t["build"], t["compute"], t["read"]))
+    return None if agree > 0.999 else "inside test agrees with the torus at only %.4f" % agree
+
+
+def _verify_distance(p):
+    import numpy as np
+    D = np.load(p["out"])
+    Q = p["Q"]
+    smooth = np.abs(np.hypot(np.hypot(Q[:, 0], Q[:, 1]) - QUERY_R, Q[:, 2]) - QUERY_r)
+    d = np.sqrt(D[:, 0])
+    dev = float(np.max(np.abs(d - smooth)))
+    with open(p["report"]) as fh:
+        t = json.load(fh)["timings"]
+    p.setdefault("info", []).append(
+        "pymesh mean=%.7f dev_smooth=%.1e; build %.3f s, total compute %.3f s" % (
+            float(d.mean()), dev, t["build"], t["compute"]))
+    return None if dev < 0.05 else "distances deviate from the smooth torus by %.3g" % dev
+
+
+def _igl_fwn(p):
+    import igl
+    return igl.fast_winding_number(p["V"], p["F"], p["Q"])
+
+
+def _trimesh_contains(p):
+    return _trimesh().Trimesh(p["V"], p["F"], process=False).contains(p["Q"])
+
+
+def _igl_closest(p):
+    import igl
+    return igl.point_mesh_squared_distance(p["Q"], p["V"], p["F"])
+
+
+def _igl_aabb(p):
+    import igl
+    t = igl.AABB()
+    t.init(p["V"], p["F"])
+    return t
+
+
+for _label in QUERY_MESHES:
+    register(Workload(
+        name="query/fwn-%s" % _label,
+        prepare=_query_prep(_label, "fwn"),
+        pymesh=lambda p: ["winding", p["mesh"], p["qpath"], "-o", p["out"], "--timings",
+                          "--report", p["report"]],
+        peers={"libigl": _igl_fwn, "trimesh": _trimesh_contains},
+        report_time="compute",
+        elem_rate="query",
+        rate_target=(1e6, "issue 11: fast winding number ≥ 1 M queries/s"),
+        quick=_label == "32k",
+        note="1M uniform points in [-1.5,1.5]²×[-0.5,0.5] against a torus (R 1, r 0.4). pymesh: "
+             "winding MESH Q.dmat -o W.npy (time: its report's compute = BVH build + order-2 "
+             "expansions + queries; reading and writing excluded); libigl: fast_winding_number(V, "
+             "F, Q) (precompute included); trimesh: Trimesh.contains(Q) (ray parity)",
+        verify=_verify_winding,
+    ))
+    register(Workload(
+        name="query/closest-%s" % _label,
+        prepare=_query_prep(_label, "closest"),
+        pymesh=lambda p: ["distance", p["mesh"], p["qpath"], "-o", p["out"], "--timings",
+                          "--report", p["report"]],
+        peers={"libigl": _igl_closest},
+        report_time="compute",
+        elem_rate="query",
+        rate_target=(1e6, "issue 11: closest point ≥ 1 M queries/s"),
+        quick=_label == "32k",
+        note="the same queries and torus: squared distance, face and closest point. pymesh: "
+             "distance MESH Q.dmat -o D.npy (report's compute: BVH build + queries); libigl: "
+             "point_mesh_squared_distance(Q, V, F) (AABB build included); trimesh's "
+             "proximity.closest_point is not run (9 s per 1e4 points on 82k faces)",
+        verify=_verify_distance,
+    ))
+
+
+def _bvh_prep():
+    base = _query_prep("1M", "bvh", n=1000)()
+    base["elems"] = len(base["F"])
+    base["size"] = "%s tri" % human_count(len(base["F"]))
+    return base
+
+
+register(Workload(
+    name="query/bvh-build-1M",
+    prepare=_bvh_prep,
+    pymesh=lambda p: ["distance", p["mesh"], p["qpath"], "-o", p["out"], "--timings",
+                      "--report", p["report"]],
+    peers={"libigl": _igl_aabb},
+    report_time="build",
+    elem_rate="tri",
+    rate_target=(10e6, "issue 11: BVH build ≥ 10 M tri/s"),
+    note="BVH over the 1M-face torus. pymesh: the report's build time of `distance` (triangles "
+         "gathered, Morton-sorted, tree and boxes); libigl: AABB().init(V, F)",
+))
+
+
 # ----------------------------------------------------------------------------------------------
 # Running and reporting
 # ----------------------------------------------------------------------------------------------

@@ -18,8 +18,8 @@ use crate::cli_query::{DiffArgs, DistanceArgs, SliceArgs, WindingArgs};
 use crate::io_plan::{Loaded, OutputPlan, read_input, write_atomically};
 use crate::report::{envelope, to_text, write_report};
 
-/// The mesh as triangles, checked, with its tree.
-fn read_surface(path: &Path, format: Option<&str>) -> Result<(Loaded, Bvh)> {
+/// The mesh, checked to be made of triangles.
+fn read_triangles(path: &Path, format: Option<&str>) -> Result<Loaded> {
     let l = read_input(path, format)?;
     if l.mesh.num_faces() > 0 && l.mesh.vertex_per_face != 3 {
         bail!(
@@ -27,7 +27,18 @@ fn read_surface(path: &Path, format: Option<&str>) -> Result<(Loaded, Bvh)> {
             l.path
         );
     }
-    let bvh = Bvh::from_mesh(&l.mesh).map_err(|e| anyhow!("{}: {e}", l.path))?;
+    Ok(l)
+}
+
+/// The tree over a mesh's triangles.
+fn tree(l: &Loaded) -> Result<Bvh> {
+    Bvh::from_mesh(&l.mesh).map_err(|e| anyhow!("{}: {e}", l.path))
+}
+
+/// The mesh as triangles, checked, with its tree.
+fn read_surface(path: &Path, format: Option<&str>) -> Result<(Loaded, Bvh)> {
+    let l = read_triangles(path, format)?;
+    let bvh = tree(&l)?;
     Ok((l, bvh))
 }
 
@@ -238,9 +249,11 @@ pub fn winding(_g: &Global, a: WindingArgs) -> Result<Status> {
     check_beta(a.beta)?;
     check_report_target(&a.out)?;
     let start = Instant::now();
-    let (l, bvh) = read_surface(&a.mesh, a.format.input_format.as_deref())?;
+    let l = read_triangles(&a.mesh, a.format.input_format.as_deref())?;
     let (pts, pinfo) = read_points(&a.points)?;
     let read = start.elapsed().as_secs_f64();
+    let bvh = tree(&l)?;
+    let build = start.elapsed().as_secs_f64() - read;
     let w = if a.exact {
         spatial::winding_number_exact(bvh.triangles(), &pts)
     } else {
@@ -276,7 +289,8 @@ pub fn winding(_g: &Global, a: WindingArgs) -> Result<Status> {
         if a.out.timings {
             f.insert(
                 "timings".into(),
-                json!({"read": read, "compute": compute, "total": start.elapsed().as_secs_f64()}),
+                json!({"read": read, "build": build, "compute": compute,
+                       "total": start.elapsed().as_secs_f64()}),
             );
         }
         let report = envelope("winding", vec![mesh_entry(&l), pinfo], Some(output), f);
@@ -294,10 +308,12 @@ pub fn distance(_g: &Global, a: DistanceArgs) -> Result<Status> {
     check_beta(a.beta)?;
     check_report_target(&a.out)?;
     let start = Instant::now();
-    let (l, bvh) = read_surface(&a.mesh, a.format.input_format.as_deref())?;
-    anyhow::ensure!(!bvh.is_empty(), "{}: the mesh has no face", l.path);
+    let l = read_triangles(&a.mesh, a.format.input_format.as_deref())?;
     let (pts, pinfo) = read_points(&a.points)?;
     let read = start.elapsed().as_secs_f64();
+    let bvh = tree(&l)?;
+    anyhow::ensure!(!bvh.is_empty(), "{}: the mesh has no face", l.path);
+    let build = start.elapsed().as_secs_f64() - read;
     let (closest, signed) = if a.signed {
         let fw = FastWinding::new(&bvh, a.beta);
         let (c, s) = spatial::signed_distance_to_mesh(&bvh, &fw, &pts);
@@ -358,7 +374,8 @@ pub fn distance(_g: &Global, a: DistanceArgs) -> Result<Status> {
         if a.out.timings {
             f.insert(
                 "timings".into(),
-                json!({"read": read, "compute": compute, "total": start.elapsed().as_secs_f64()}),
+                json!({"read": read, "build": build, "compute": compute,
+                       "total": start.elapsed().as_secs_f64()}),
             );
         }
         let report = envelope("distance", vec![mesh_entry(&l), pinfo], Some(output), f);

@@ -47,6 +47,10 @@ const COMMANDS: &[&[&str]] = &[
     &["hull"],
     &["triangulate"],
     &["retriangulate"],
+    &["winding"],
+    &["distance"],
+    &["slice"],
+    &["diff"],
     &["completions"],
     &["man"],
 ];

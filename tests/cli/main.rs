@@ -15,6 +15,7 @@ mod info;
 mod pipelines;
 mod planar;
 mod quality;
+mod query;
 mod roundtrip;
 mod solid;
 mod triangulate;

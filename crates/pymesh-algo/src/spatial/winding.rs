@@ -25,7 +25,7 @@
 
 use rayon::prelude::*;
 
-use super::bvh::{Bvh, Node, Tri};
+use super::bvh::{Bvh, Node, Tri, morton_order};
 
 const FOUR_PI: f64 = 4.0 * std::f64::consts::PI;
 
@@ -304,10 +304,15 @@ fn precompute(bvh: &Bvh, ni: usize, out: &mut [(Expansion, f64)]) -> f64 {
         (precompute(bvh, ni + 1, left), precompute(bvh, r, right))
     };
     let fallback = std::array::from_fn(|k| 0.5 * (node.lo[k] + node.hi[k]));
-    head[0] = (
-        Expansion::merge(&left[0].0, wa, &right[0].0, wb, fallback),
-        wa + wb,
-    );
+    let mut e = Expansion::merge(&left[0].0, wa, &right[0].0, wb, fallback);
+    // The children's bound grows with every level; the node's box bounds it too.
+    let corner: [f64; 3] = std::array::from_fn(|k| {
+        (e.center[k] - node.lo[k])
+            .abs()
+            .max((node.hi[k] - e.center[k]).abs())
+    });
+    e.radius = e.radius.min(norm(corner));
+    head[0] = (e, wa + wb);
     wa + wb
 }
 
@@ -321,6 +326,8 @@ fn out_len(s: &[(Expansion, f64)]) -> usize {
 pub struct FastWinding<'a> {
     bvh: &'a Bvh,
     exp: Vec<Expansion>,
+    /// Per node: centre and (beta × radius)², the far-field test's data, compact.
+    far: Vec<[f64; 4]>,
     beta: f64,
 }
 
@@ -334,10 +341,20 @@ impl<'a> FastWinding<'a> {
         if !out.is_empty() {
             precompute(bvh, 0, &mut out);
         }
+        let beta = if beta.is_nan() { 2.0 } else { beta.max(1.0) };
+        let exp: Vec<Expansion> = out.into_iter().map(|(e, _)| e).collect();
+        let far = exp
+            .iter()
+            .map(|e| {
+                let r = beta * e.radius;
+                [e.center[0], e.center[1], e.center[2], r * r]
+            })
+            .collect();
         FastWinding {
             bvh,
-            exp: out.into_iter().map(|(e, _)| e).collect(),
-            beta: if beta.is_nan() { 2.0 } else { beta.max(1.0) },
+            exp,
+            far,
+            beta,
         }
     }
 
@@ -351,18 +368,16 @@ impl<'a> FastWinding<'a> {
             return 0.0;
         }
         let tris = self.bvh.triangles();
-        let b2 = self.beta * self.beta;
         let mut sum = 0.0;
         let mut stack = [0u32; 64];
         let mut top = 1;
         while top > 0 {
             top -= 1;
             let ni = stack[top] as usize;
-            let e = &self.exp[ni];
-            let d = sub(q, e.center);
-            let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-            if d2 > b2 * e.radius * e.radius {
-                sum += e.eval(q);
+            let f = &self.far[ni];
+            let d = [q[0] - f[0], q[1] - f[1], q[2] - f[2]];
+            if d[0] * d[0] + d[1] * d[1] + d[2] * d[2] > f[3] {
+                sum += self.exp[ni].eval(q);
                 continue;
             }
             let node = &nodes[ni];
@@ -379,13 +394,26 @@ impl<'a> FastWinding<'a> {
         sum / FOUR_PI
     }
 
+    /// The accuracy parameter in use.
+    pub fn beta(&self) -> f64 {
+        self.beta
+    }
+
     /// Winding numbers at many queries, in parallel (answer `i` for `queries[i]`).
+    /// The queries run in Morton order (nearby queries touch the same nodes); each
+    /// answer is that of [`FastWinding::winding_number`], for any thread count.
     pub fn winding_numbers(&self, queries: &[[f64; 3]]) -> Vec<f64> {
-        queries
+        let order = morton_order(queries);
+        let sorted: Vec<f64> = order
             .par_iter()
-            .with_min_len(64)
-            .map(|&q| self.winding_number(q))
-            .collect()
+            .with_min_len(256)
+            .map(|&i| self.winding_number(queries[i as usize]))
+            .collect();
+        let mut out = vec![0.0; queries.len()];
+        for (k, &i) in order.iter().enumerate() {
+            out[i as usize] = sorted[k];
+        }
+        out
     }
 }
 
