@@ -67,6 +67,10 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('retriangulate', 'retriangulate', [CompletionResultType]::ParameterValue, 'Refine a planar triangle mesh under an area bound (PyMesh''s retriangulate.py)')
             [CompletionResult]::new('minkowski', 'minkowski', [CompletionResultType]::ParameterValue, 'Minkowski sum of a closed mesh with a polyline, exactly')
             [CompletionResult]::new('hull', 'hull', [CompletionResultType]::ParameterValue, 'Exact convex hull (2D or 3D) of a mesh''s vertices or a point set')
+            [CompletionResult]::new('winding', 'winding', [CompletionResultType]::ParameterValue, 'Generalised winding numbers of a mesh at query points (fast or --exact)')
+            [CompletionResult]::new('distance', 'distance', [CompletionResultType]::ParameterValue, 'Squared distance, closest face and closest point of a mesh per query point')
+            [CompletionResult]::new('slice', 'slice', [CompletionResultType]::ParameterValue, 'Planar cross-sections of a mesh as closed polylines')
+            [CompletionResult]::new('diff', 'diff', [CompletionResultType]::ParameterValue, 'Volume of the symmetric difference of two solids (sampled and exact)')
             [CompletionResult]::new('completions', 'completions', [CompletionResultType]::ParameterValue, 'Print a shell completion script (generates completions/)')
             [CompletionResult]::new('man', 'man', [CompletionResultType]::ParameterValue, 'Write man pages into a directory (generates man/)')
             [CompletionResult]::new('help', 'help', [CompletionResultType]::ParameterValue, 'Print this message or the help of the given subcommand(s)')
@@ -1263,6 +1267,111 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('--version', '--version', [CompletionResultType]::ParameterName, 'Print version')
             break
         }
+        'pymesh;winding' {
+            [CompletionResult]::new('--input-format', '--input-format', [CompletionResultType]::ParameterName, 'Input format (default: from the extension; for stdin, sniffed from the content)')
+            [CompletionResult]::new('--beta', '--beta', [CompletionResultType]::ParameterName, 'Accuracy of the fast method: nodes nearer than beta × their radius are opened')
+            [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
+            [CompletionResult]::new('--output', '--output', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
+            [CompletionResult]::new('-f', '-f', [CompletionResultType]::ParameterName, 'Output format (default: from the output extension; required for stdout)')
+            [CompletionResult]::new('--format', '--format', [CompletionResultType]::ParameterName, 'Output format (default: from the output extension; required for stdout)')
+            [CompletionResult]::new('--quantization', '--quantization', [CompletionResultType]::ParameterName, 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)')
+            [CompletionResult]::new('--msh-version', '--msh-version', [CompletionResultType]::ParameterName, 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1')
+            [CompletionResult]::new('--report', '--report', [CompletionResultType]::ParameterName, 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)')
+            [CompletionResult]::new('-j', '-j', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
+            [CompletionResult]::new('--threads', '--threads', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
+            [CompletionResult]::new('--exact', '--exact', [CompletionResultType]::ParameterName, 'The direct sum over every triangle instead of the fast approximation')
+            [CompletionResult]::new('--ascii', '--ascii', [CompletionResultType]::ParameterName, 'Write the text encoding of a format that has a binary one (PLY, STL)')
+            [CompletionResult]::new('--float', '--float', [CompletionResultType]::ParameterName, 'Write 32-bit floats instead of doubles')
+            [CompletionResult]::new('--pretty', '--pretty', [CompletionResultType]::ParameterName, 'Pretty-print the report')
+            [CompletionResult]::new('--timings', '--timings', [CompletionResultType]::ParameterName, 'Add timings (seconds) to the report; off by default so reports are reproducible')
+            [CompletionResult]::new('-q', '-q', [CompletionResultType]::ParameterName, 'Print less (no warnings, no progress, no check summary)')
+            [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Print less (no warnings, no progress, no check summary)')
+            [CompletionResult]::new('-v', '-v', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
+            [CompletionResult]::new('--verbose', '--verbose', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help')
+            [CompletionResult]::new('-V', '-V ', [CompletionResultType]::ParameterName, 'Print version')
+            [CompletionResult]::new('--version', '--version', [CompletionResultType]::ParameterName, 'Print version')
+            break
+        }
+        'pymesh;distance' {
+            [CompletionResult]::new('--input-format', '--input-format', [CompletionResultType]::ParameterName, 'Input format (default: from the extension; for stdin, sniffed from the content)')
+            [CompletionResult]::new('--beta', '--beta', [CompletionResultType]::ParameterName, 'Accuracy of the fast winding numbers that decide the sign')
+            [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
+            [CompletionResult]::new('--output', '--output', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
+            [CompletionResult]::new('-f', '-f', [CompletionResultType]::ParameterName, 'Output format (default: from the output extension; required for stdout)')
+            [CompletionResult]::new('--format', '--format', [CompletionResultType]::ParameterName, 'Output format (default: from the output extension; required for stdout)')
+            [CompletionResult]::new('--quantization', '--quantization', [CompletionResultType]::ParameterName, 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)')
+            [CompletionResult]::new('--msh-version', '--msh-version', [CompletionResultType]::ParameterName, 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1')
+            [CompletionResult]::new('--report', '--report', [CompletionResultType]::ParameterName, 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)')
+            [CompletionResult]::new('-j', '-j', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
+            [CompletionResult]::new('--threads', '--threads', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
+            [CompletionResult]::new('--signed', '--signed', [CompletionResultType]::ParameterName, 'Also the signed distance (negative inside, by the winding number)')
+            [CompletionResult]::new('--ascii', '--ascii', [CompletionResultType]::ParameterName, 'Write the text encoding of a format that has a binary one (PLY, STL)')
+            [CompletionResult]::new('--float', '--float', [CompletionResultType]::ParameterName, 'Write 32-bit floats instead of doubles')
+            [CompletionResult]::new('--pretty', '--pretty', [CompletionResultType]::ParameterName, 'Pretty-print the report')
+            [CompletionResult]::new('--timings', '--timings', [CompletionResultType]::ParameterName, 'Add timings (seconds) to the report; off by default so reports are reproducible')
+            [CompletionResult]::new('-q', '-q', [CompletionResultType]::ParameterName, 'Print less (no warnings, no progress, no check summary)')
+            [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Print less (no warnings, no progress, no check summary)')
+            [CompletionResult]::new('-v', '-v', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
+            [CompletionResult]::new('--verbose', '--verbose', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help')
+            [CompletionResult]::new('-V', '-V ', [CompletionResultType]::ParameterName, 'Print version')
+            [CompletionResult]::new('--version', '--version', [CompletionResultType]::ParameterName, 'Print version')
+            break
+        }
+        'pymesh;slice' {
+            [CompletionResult]::new('--input-format', '--input-format', [CompletionResultType]::ParameterName, 'Input format (default: from the extension; for stdin, sniffed from the content)')
+            [CompletionResult]::new('--direction', '--direction', [CompletionResultType]::ParameterName, 'Direction orthogonal to the slices (PyMesh''s --axis)')
+            [CompletionResult]::new('-N', '-N ', [CompletionResultType]::ParameterName, 'Number of slices, evenly spaced inside the mesh''s extent')
+            [CompletionResult]::new('--n', '--n', [CompletionResultType]::ParameterName, 'Number of slices, evenly spaced inside the mesh''s extent')
+            [CompletionResult]::new('--heights', '--heights', [CompletionResultType]::ParameterName, 'Explicit plane offsets along the unit direction')
+            [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
+            [CompletionResult]::new('--output', '--output', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
+            [CompletionResult]::new('-f', '-f', [CompletionResultType]::ParameterName, 'Output format (default: from the output extension; required for stdout)')
+            [CompletionResult]::new('--format', '--format', [CompletionResultType]::ParameterName, 'Output format (default: from the output extension; required for stdout)')
+            [CompletionResult]::new('--quantization', '--quantization', [CompletionResultType]::ParameterName, 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)')
+            [CompletionResult]::new('--msh-version', '--msh-version', [CompletionResultType]::ParameterName, 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1')
+            [CompletionResult]::new('--report', '--report', [CompletionResultType]::ParameterName, 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)')
+            [CompletionResult]::new('-j', '-j', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
+            [CompletionResult]::new('--threads', '--threads', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
+            [CompletionResult]::new('--ascii', '--ascii', [CompletionResultType]::ParameterName, 'Write the text encoding of a format that has a binary one (PLY, STL)')
+            [CompletionResult]::new('--float', '--float', [CompletionResultType]::ParameterName, 'Write 32-bit floats instead of doubles')
+            [CompletionResult]::new('--pretty', '--pretty', [CompletionResultType]::ParameterName, 'Pretty-print the report')
+            [CompletionResult]::new('--timings', '--timings', [CompletionResultType]::ParameterName, 'Add timings (seconds) to the report; off by default so reports are reproducible')
+            [CompletionResult]::new('-q', '-q', [CompletionResultType]::ParameterName, 'Print less (no warnings, no progress, no check summary)')
+            [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Print less (no warnings, no progress, no check summary)')
+            [CompletionResult]::new('-v', '-v', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
+            [CompletionResult]::new('--verbose', '--verbose', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help')
+            [CompletionResult]::new('-V', '-V ', [CompletionResultType]::ParameterName, 'Print version')
+            [CompletionResult]::new('--version', '--version', [CompletionResultType]::ParameterName, 'Print version')
+            break
+        }
+        'pymesh;diff' {
+            [CompletionResult]::new('--input-format', '--input-format', [CompletionResultType]::ParameterName, 'Input format (default: from the extension; for stdin, sniffed from the content)')
+            [CompletionResult]::new('-n', '-n', [CompletionResultType]::ParameterName, 'Sample points in the joint bounding box')
+            [CompletionResult]::new('--num-samples', '--num-samples', [CompletionResultType]::ParameterName, 'Sample points in the joint bounding box')
+            [CompletionResult]::new('--seed', '--seed', [CompletionResultType]::ParameterName, 'Seed of the sample sequence')
+            [CompletionResult]::new('--beta', '--beta', [CompletionResultType]::ParameterName, 'Accuracy of the fast winding numbers')
+            [CompletionResult]::new('--report', '--report', [CompletionResultType]::ParameterName, 'Write the report to PATH instead of stdout')
+            [CompletionResult]::new('-j', '-j', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
+            [CompletionResult]::new('--threads', '--threads', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
+            [CompletionResult]::new('--no-exact', '--no-exact', [CompletionResultType]::ParameterName, 'Skip the exact boolean symmetric difference')
+            [CompletionResult]::new('--pretty', '--pretty', [CompletionResultType]::ParameterName, 'Pretty-print the report')
+            [CompletionResult]::new('--timings', '--timings', [CompletionResultType]::ParameterName, 'Add timings (seconds) to the report')
+            [CompletionResult]::new('-q', '-q', [CompletionResultType]::ParameterName, 'Print less (no warnings, no progress, no check summary)')
+            [CompletionResult]::new('--quiet', '--quiet', [CompletionResultType]::ParameterName, 'Print less (no warnings, no progress, no check summary)')
+            [CompletionResult]::new('-v', '-v', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
+            [CompletionResult]::new('--verbose', '--verbose', [CompletionResultType]::ParameterName, 'Print more about what is done (repeatable)')
+            [CompletionResult]::new('-h', '-h', [CompletionResultType]::ParameterName, 'Print help')
+            [CompletionResult]::new('--help', '--help', [CompletionResultType]::ParameterName, 'Print help')
+            [CompletionResult]::new('-V', '-V ', [CompletionResultType]::ParameterName, 'Print version')
+            [CompletionResult]::new('--version', '--version', [CompletionResultType]::ParameterName, 'Print version')
+            break
+        }
         'pymesh;completions' {
             [CompletionResult]::new('-j', '-j', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
             [CompletionResult]::new('--threads', '--threads', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
@@ -1326,6 +1435,10 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('retriangulate', 'retriangulate', [CompletionResultType]::ParameterValue, 'Refine a planar triangle mesh under an area bound (PyMesh''s retriangulate.py)')
             [CompletionResult]::new('minkowski', 'minkowski', [CompletionResultType]::ParameterValue, 'Minkowski sum of a closed mesh with a polyline, exactly')
             [CompletionResult]::new('hull', 'hull', [CompletionResultType]::ParameterValue, 'Exact convex hull (2D or 3D) of a mesh''s vertices or a point set')
+            [CompletionResult]::new('winding', 'winding', [CompletionResultType]::ParameterValue, 'Generalised winding numbers of a mesh at query points (fast or --exact)')
+            [CompletionResult]::new('distance', 'distance', [CompletionResultType]::ParameterValue, 'Squared distance, closest face and closest point of a mesh per query point')
+            [CompletionResult]::new('slice', 'slice', [CompletionResultType]::ParameterValue, 'Planar cross-sections of a mesh as closed polylines')
+            [CompletionResult]::new('diff', 'diff', [CompletionResultType]::ParameterValue, 'Volume of the symmetric difference of two solids (sampled and exact)')
             [CompletionResult]::new('completions', 'completions', [CompletionResultType]::ParameterValue, 'Print a shell completion script (generates completions/)')
             [CompletionResult]::new('man', 'man', [CompletionResultType]::ParameterValue, 'Write man pages into a directory (generates man/)')
             [CompletionResult]::new('help', 'help', [CompletionResultType]::ParameterValue, 'Print this message or the help of the given subcommand(s)')
@@ -1461,6 +1574,18 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             break
         }
         'pymesh;help;hull' {
+            break
+        }
+        'pymesh;help;winding' {
+            break
+        }
+        'pymesh;help;distance' {
+            break
+        }
+        'pymesh;help;slice' {
+            break
+        }
+        'pymesh;help;diff' {
             break
         }
         'pymesh;help;completions' {

@@ -40,6 +40,12 @@ _pymesh() {
             pymesh,csg)
                 cmd="pymesh__subcmd__csg"
                 ;;
+            pymesh,diff)
+                cmd="pymesh__subcmd__diff"
+                ;;
+            pymesh,distance)
+                cmd="pymesh__subcmd__distance"
+                ;;
             pymesh,fix)
                 cmd="pymesh__subcmd__fix"
                 ;;
@@ -112,6 +118,9 @@ _pymesh() {
             pymesh,separate)
                 cmd="pymesh__subcmd__separate"
                 ;;
+            pymesh,slice)
+                cmd="pymesh__subcmd__slice"
+                ;;
             pymesh,split)
                 cmd="pymesh__subcmd__split"
                 ;;
@@ -132,6 +141,9 @@ _pymesh() {
                 ;;
             pymesh,triangulate)
                 cmd="pymesh__subcmd__triangulate"
+                ;;
+            pymesh,winding)
+                cmd="pymesh__subcmd__winding"
                 ;;
             pymesh__subcmd__generate,box)
                 cmd="pymesh__subcmd__generate__subcmd__box"
@@ -198,6 +210,12 @@ _pymesh() {
                 ;;
             pymesh__subcmd__help,csg)
                 cmd="pymesh__subcmd__help__subcmd__csg"
+                ;;
+            pymesh__subcmd__help,diff)
+                cmd="pymesh__subcmd__help__subcmd__diff"
+                ;;
+            pymesh__subcmd__help,distance)
+                cmd="pymesh__subcmd__help__subcmd__distance"
                 ;;
             pymesh__subcmd__help,fix)
                 cmd="pymesh__subcmd__help__subcmd__fix"
@@ -271,6 +289,9 @@ _pymesh() {
             pymesh__subcmd__help,separate)
                 cmd="pymesh__subcmd__help__subcmd__separate"
                 ;;
+            pymesh__subcmd__help,slice)
+                cmd="pymesh__subcmd__help__subcmd__slice"
+                ;;
             pymesh__subcmd__help,split)
                 cmd="pymesh__subcmd__help__subcmd__split"
                 ;;
@@ -291,6 +312,9 @@ _pymesh() {
                 ;;
             pymesh__subcmd__help,triangulate)
                 cmd="pymesh__subcmd__help__subcmd__triangulate"
+                ;;
+            pymesh__subcmd__help,winding)
+                cmd="pymesh__subcmd__help__subcmd__winding"
                 ;;
             pymesh__subcmd__help__subcmd__generate,box)
                 cmd="pymesh__subcmd__help__subcmd__generate__subcmd__box"
@@ -317,7 +341,7 @@ _pymesh() {
 
     case "${cmd}" in
         pymesh)
-            opts="-q -v -j -h -V --quiet --verbose --threads --help --version generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform collapse fix remesh remove-degenerated-triangles remove-obtuse-triangles split subdivide quad-to-tri hex-to-tet tet-to-hex self-intersections resolve-self-intersection boolean csg self-union outer-hull cells offset triangulate retriangulate minkowski hull completions man help"
+            opts="-q -v -j -h -V --quiet --verbose --threads --help --version generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform collapse fix remesh remove-degenerated-triangles remove-obtuse-triangles split subdivide quad-to-tri hex-to-tet tet-to-hex self-intersections resolve-self-intersection boolean csg self-union outer-hull cells offset triangulate retriangulate minkowski hull winding distance slice diff completions man help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 1 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -728,6 +752,110 @@ _pymesh() {
             fi
             case "${prev}" in
                 --input-format)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --output)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -o)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --format)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -f)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --quantization)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --msh-version)
+                    COMPREPLY=($(compgen -W "2.2 4.1" -- "${cur}"))
+                    return 0
+                    ;;
+                --report)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --threads)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -j)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        pymesh__subcmd__diff)
+            opts="-n -q -v -j -h -V --input-format --num-samples --seed --beta --no-exact --report --pretty --timings --quiet --verbose --threads --help --version"
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                --input-format)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --num-samples)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -n)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --seed)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --beta)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --report)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --threads)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -j)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        pymesh__subcmd__distance)
+            opts="-o -f -q -v -j -h -V --input-format --signed --beta --output --format --ascii --float --quantization --msh-version --report --pretty --timings --quiet --verbose --threads --help --version"
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                --input-format)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --beta)
                     COMPREPLY=($(compgen -f "${cur}"))
                     return 0
                     ;;
@@ -1363,7 +1491,7 @@ _pymesh() {
             return 0
             ;;
         pymesh__subcmd__help)
-            opts="generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform collapse fix remesh remove-degenerated-triangles remove-obtuse-triangles split subdivide quad-to-tri hex-to-tet tet-to-hex self-intersections resolve-self-intersection boolean csg self-union outer-hull cells offset triangulate retriangulate minkowski hull completions man help"
+            opts="generate info check convert attribute highlight remove-isolated-vertices remove-duplicated-vertices remove-duplicated-faces separate merge submesh tet-boundary transform collapse fix remesh remove-degenerated-triangles remove-obtuse-triangles split subdivide quad-to-tri hex-to-tet tet-to-hex self-intersections resolve-self-intersection boolean csg self-union outer-hull cells offset triangulate retriangulate minkowski hull winding distance slice diff completions man help"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -1475,6 +1603,34 @@ _pymesh() {
             return 0
             ;;
         pymesh__subcmd__help__subcmd__csg)
+            opts=""
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        pymesh__subcmd__help__subcmd__diff)
+            opts=""
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        pymesh__subcmd__help__subcmd__distance)
             opts=""
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
@@ -1908,6 +2064,20 @@ _pymesh() {
             COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
             return 0
             ;;
+        pymesh__subcmd__help__subcmd__slice)
+            opts=""
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
         pymesh__subcmd__help__subcmd__split)
             opts=""
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
@@ -1993,6 +2163,20 @@ _pymesh() {
             return 0
             ;;
         pymesh__subcmd__help__subcmd__triangulate)
+            opts=""
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        pymesh__subcmd__help__subcmd__winding)
             opts=""
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 3 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
@@ -3148,6 +3332,76 @@ _pymesh() {
             COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
             return 0
             ;;
+        pymesh__subcmd__slice)
+            opts="-N -o -f -q -v -j -h -V --input-format --direction --n --heights --output --format --ascii --float --quantization --msh-version --report --pretty --timings --quiet --verbose --threads --help --version"
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                --input-format)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --direction)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --n)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -N)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --heights)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --output)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -o)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --format)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -f)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --quantization)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --msh-version)
+                    COMPREPLY=($(compgen -W "2.2 4.1" -- "${cur}"))
+                    return 0
+                    ;;
+                --report)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --threads)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -j)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
         pymesh__subcmd__split)
             opts="-l -o -f -q -v -j -h -V --max-edge-length --input-format --output --format --ascii --float --quantization --msh-version --report --pretty --timings --maps --quiet --verbose --threads --help --version"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
@@ -3560,6 +3814,64 @@ _pymesh() {
                     return 0
                     ;;
                 --input-format)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --output)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -o)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --format)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -f)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --quantization)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --msh-version)
+                    COMPREPLY=($(compgen -W "2.2 4.1" -- "${cur}"))
+                    return 0
+                    ;;
+                --report)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --threads)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                -j)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                *)
+                    COMPREPLY=()
+                    ;;
+            esac
+            COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+            return 0
+            ;;
+        pymesh__subcmd__winding)
+            opts="-o -f -q -v -j -h -V --input-format --exact --beta --output --format --ascii --float --quantization --msh-version --report --pretty --timings --quiet --verbose --threads --help --version"
+            if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
+                COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
+                return 0
+            fi
+            case "${prev}" in
+                --input-format)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --beta)
                     COMPREPLY=($(compgen -f "${cur}"))
                     return 0
                     ;;

@@ -13,8 +13,9 @@ outside, ½ on a face, fractional for open surfaces and soups. A query in the pl
 triangle (decided exactly) gets 0 from it, so points on a surface get the mean of both sides.
 Default: fast winding numbers (Barill et al. 2018): a BVH whose nodes carry order-2
 expansions of their dipole field; a node farther than --beta × its radius is approximated,
-near triangles are summed exactly. Error: below 3e-3 at --beta 2, 2e-4 at 4, 1e-5 at 8 on a
-sphere (measured). --exact sums every triangle (cost #queries × #faces).
+near triangles are summed exactly. Measured error on a sphere: 5e-3 at --beta 2 (libigl's
+default accuracy, within 4e-3 of exact on the corpus), 2e-4 at 4, 8e-6 at 8. --exact sums
+every triangle (cost #queries × #faces).
 POINTS: .dmat (n×3 or n×2), .xyz/.csv/.txt (one point per line, numbers separated by spaces
 or commas, # comments, an optional header line), any mesh file (its vertices), `-` = stdin
 (a point list unless the content is a known format).
@@ -83,15 +84,15 @@ pub struct WindingArgs {
     /// Input format override of MESH.
     #[command(flatten)]
     pub format: InputFormat,
-    /// Output.
-    #[command(flatten)]
-    pub out: OutputArgs,
     /// The direct sum over every triangle instead of the fast approximation.
     #[arg(long)]
     pub exact: bool,
     /// Accuracy of the fast method: nodes nearer than beta × their radius are opened.
     #[arg(long, default_value_t = 2.0, value_name = "BETA")]
     pub beta: f64,
+    /// Output.
+    #[command(flatten)]
+    pub out: OutputArgs,
 }
 
 /// Options of `distance`.
@@ -104,15 +105,15 @@ pub struct DistanceArgs {
     /// Input format override of MESH.
     #[command(flatten)]
     pub format: InputFormat,
-    /// Output.
-    #[command(flatten)]
-    pub out: OutputArgs,
     /// Also the signed distance (negative inside, by the winding number).
     #[arg(long)]
     pub signed: bool,
     /// Accuracy of the fast winding numbers that decide the sign.
     #[arg(long, default_value_t = 2.0, value_name = "BETA")]
     pub beta: f64,
+    /// Output.
+    #[command(flatten)]
+    pub out: OutputArgs,
 }
 
 /// Options of `slice`.
@@ -123,9 +124,6 @@ pub struct SliceArgs {
     /// Input format override.
     #[command(flatten)]
     pub format: InputFormat,
-    /// Output.
-    #[command(flatten)]
-    pub out: OutputArgs,
     /// Direction orthogonal to the slices (PyMesh's --axis).
     #[arg(long, alias = "axis", num_args = 3, value_names = ["X", "Y", "Z"], default_values_t = [0.0, 0.0, 1.0])]
     pub direction: Vec<f64>,
@@ -135,6 +133,9 @@ pub struct SliceArgs {
     /// Explicit plane offsets along the unit direction.
     #[arg(long, num_args = 1.., value_name = "H")]
     pub heights: Vec<f64>,
+    /// Output.
+    #[command(flatten)]
+    pub out: OutputArgs,
 }
 
 /// Options of `diff`.

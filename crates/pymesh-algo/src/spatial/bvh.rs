@@ -1,15 +1,17 @@
 //! The bounding-volume hierarchy every spatial query shares: a binary tree of
 //! axis-aligned boxes over triangles.
 //!
-//! Build (linear BVH, Lauterbach et al. 2009, "Fast BVH construction on GPUs"):
-//! the triangles' centroids are quantised to 21 bits per axis inside the
-//! centroids' bounds and sorted by their Morton code (ties by face index), then
-//! the sorted range is split at its middle recursively down to leaves of at most
-//! [`LEAF_SIZE`] triangles. The tree's shape therefore depends only on the
-//! triangle count, so every subtree's slot in the node array is known before it
-//! is built: subtrees are built in parallel (rayon) into disjoint slices, and the
-//! tree is the same for any thread count. Nodes are stored depth first: an inner
-//! node's left child follows it, its right child is named.
+//! Build (linear BVH: Lauterbach et al. 2009, "Fast BVH construction on GPUs";
+//! Karras 2012, "Maximizing parallelism in the construction of BVHs, octrees and
+//! k-d trees"): the triangles' centroids are quantised to 21 bits per axis inside
+//! the centroids' bounds and sorted by their Morton code (ties by face index);
+//! a node's sorted range is split where the highest bit in which its codes differ
+//! flips (the middle when all codes are equal), so nodes are cells of the implicit
+//! octree, down to leaves of at most [`LEAF_SIZE`] triangles. The top of the tree
+//! is split sequentially into ranges of fewer than `PAR_BUILD` triangles, those
+//! subtrees are built in parallel, then laid out in depth-first order: the tree
+//! depends only on the input, not on the thread count. An inner node's left child
+//! follows it; its right child is named.
 //!
 //! Closest point (the query of PyMesh's `distance_to_mesh`): depth first, nearer
 //! child first, pruning boxes farther than the best answer so far; at equal
@@ -30,7 +32,7 @@ use crate::AlgoError;
 pub const LEAF_SIZE: usize = 4;
 
 /// Subtrees of fewer triangles are built on one thread.
-const PAR_BUILD: usize = 1 << 13;
+const PAR_BUILD: usize = 1 << 14;
 
 /// Queries per chunk of a batch (fixed, so results do not depend on threads).
 const QUERY_CHUNK: usize = 256;
@@ -90,6 +92,30 @@ pub struct Bvh {
     ids: Vec<u32>,
     /// Slot of each input face in `tris`.
     slot: Vec<u32>,
+    /// Per slot: the unit normal and offset of the triangle's plane (zero for a
+    /// degenerate triangle), for a cheap lower bound of the distance.
+    planes: Vec<[f64; 4]>,
+}
+
+/// The plane `[n, n·a]` of a triangle, `n` of unit length; zero when degenerate.
+fn plane_of(t: &Tri) -> [f64; 4] {
+    let (u, v) = (sub(t[1], t[0]), sub(t[2], t[0]));
+    let n = [
+        u[1] * v[2] - u[2] * v[1],
+        u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0],
+    ];
+    let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+    if !(l > 0.0 && l.is_finite()) {
+        return [0.0; 4];
+    }
+    let n = n.map(|x| x / l);
+    [
+        n[0],
+        n[1],
+        n[2],
+        n[0] * t[0][0] + n[1] * t[0][1] + n[2] * t[0][2],
+    ]
 }
 
 #[inline]
@@ -112,24 +138,6 @@ pub fn box_dist2(p: [f64; 3], lo: [f64; 3], hi: [f64; 3]) -> f64 {
         s += d * d;
     }
     s
-}
-
-/// Leaves of the tree over `m` triangles and over `m + 1` (middle splits).
-fn leaves_pair(m: usize) -> (usize, usize) {
-    if m <= LEAF_SIZE {
-        return (1, if m < LEAF_SIZE { 1 } else { 2 });
-    }
-    let (x, y) = leaves_pair(m / 2);
-    if m.is_multiple_of(2) {
-        (2 * x, x + y)
-    } else {
-        (x + y, 2 * y)
-    }
-}
-
-/// Nodes of the tree over `m ≥ 1` triangles.
-fn node_count(m: usize) -> usize {
-    2 * leaves_pair(m).0 - 1
 }
 
 /// Spreads the low 21 bits of `x` to every third bit.
@@ -186,6 +194,11 @@ fn grid_scale(lo: [f64; 3], hi: [f64; 3]) -> [f64; 3] {
 
 /// Morton order of points (ties by index), computed in parallel.
 pub(crate) fn morton_order(points: &[[f64; 3]]) -> Vec<u32> {
+    morton_sorted(points).0
+}
+
+/// Morton order of points (ties by index) and the sorted codes.
+fn morton_sorted(points: &[[f64; 3]]) -> (Vec<u32>, Vec<u64>) {
     let (lo, hi) = points
         .par_chunks(4096)
         .map(|c| bounds_of(c.iter()))
@@ -197,48 +210,99 @@ pub(crate) fn morton_order(points: &[[f64; 3]]) -> Vec<u32> {
         .map(|(i, &p)| (morton(p, lo, scale), i as u32))
         .collect();
     keys.par_sort_unstable();
-    keys.into_par_iter().map(|(_, i)| i).collect()
+    keys.into_par_iter().map(|(c, i)| (i, c)).unzip()
 }
 
-/// Builds the subtree over `tris` (the slots from `offset` on) into `nodes`
-/// (exactly its [`node_count`] entries, `base` = index of `nodes[0]`); returns
-/// its box.
-fn build(nodes: &mut [Node], base: usize, tris: &[Tri], offset: usize) -> ([f64; 3], [f64; 3]) {
-    let m = tris.len();
-    if m <= LEAF_SIZE {
-        let b = bounds_of(tris.iter().flatten());
-        nodes[0] = Node {
+/// Where the sorted `codes` (≥ 2) split: the first code with the highest
+/// differing bit set; the middle when all are equal.
+fn split_point(codes: &[u64]) -> usize {
+    let (first, last) = (codes[0], codes[codes.len() - 1]);
+    if first == last {
+        return codes.len() / 2;
+    }
+    let shift = 63 - (first ^ last).leading_zeros();
+    let key = first >> shift;
+    codes.partition_point(|&c| c >> shift == key)
+}
+
+/// Builds the subtree over slots `s..e` into `v` (inner nodes' right-child
+/// indices relative to `v`); returns its box.
+fn build_seq(v: &mut Vec<Node>, tris: &[Tri], codes: &[u64], s: usize, e: usize) -> Bounds {
+    let me = v.len();
+    v.push(Node::default());
+    if e - s <= LEAF_SIZE {
+        let b = bounds_of(tris[s..e].iter().flatten());
+        v[me] = Node {
             lo: b.0,
             hi: b.1,
-            first: offset as u32,
-            count: m as u32,
+            first: s as u32,
+            count: (e - s) as u32,
         };
         return b;
     }
-    let half = m / 2;
-    let nl = node_count(half);
-    let (head, rest) = nodes.split_at_mut(1);
-    let (left, right) = rest.split_at_mut(nl);
-    let (tl, tr) = tris.split_at(half);
-    let (bl, br) = if m >= PAR_BUILD {
-        rayon::join(
-            || build(left, base + 1, tl, offset),
-            || build(right, base + 1 + nl, tr, offset + half),
-        )
-    } else {
-        (
-            build(left, base + 1, tl, offset),
-            build(right, base + 1 + nl, tr, offset + half),
-        )
-    };
+    let mid = s + split_point(&codes[s..e]);
+    let bl = build_seq(v, tris, codes, s, mid);
+    let right = v.len();
+    let br = build_seq(v, tris, codes, mid, e);
     let b = merge(bl, br);
-    head[0] = Node {
+    v[me] = Node {
         lo: b.0,
         hi: b.1,
-        first: (base + 1 + nl) as u32,
+        first: right as u32,
         count: 0,
     };
     b
+}
+
+type Bounds = ([f64; 3], [f64; 3]);
+
+/// The top of the tree: splits down to ranges built as one task each.
+enum Top {
+    Task(usize),
+    Split(Box<Top>, Box<Top>),
+}
+
+fn plan(codes: &[u64], s: usize, e: usize, tasks: &mut Vec<(usize, usize)>) -> Top {
+    if e - s < PAR_BUILD {
+        tasks.push((s, e));
+        return Top::Task(tasks.len() - 1);
+    }
+    let mid = s + split_point(&codes[s..e]);
+    let l = plan(codes, s, mid, tasks);
+    let r = plan(codes, mid, e, tasks);
+    Top::Split(Box::new(l), Box::new(r))
+}
+
+/// Lays the planned top and the built tasks out depth first; returns the box.
+fn assemble(top: &Top, built: &[Vec<Node>], nodes: &mut Vec<Node>) -> Bounds {
+    match top {
+        Top::Task(i) => {
+            let base = nodes.len() as u32;
+            nodes.extend(built[*i].iter().map(|n| {
+                let mut n = *n;
+                if !n.is_leaf() {
+                    n.first += base;
+                }
+                n
+            }));
+            (built[*i][0].lo, built[*i][0].hi)
+        }
+        Top::Split(l, r) => {
+            let me = nodes.len();
+            nodes.push(Node::default());
+            let bl = assemble(l, built, nodes);
+            let right = nodes.len();
+            let br = assemble(r, built, nodes);
+            let b = merge(bl, br);
+            nodes[me] = Node {
+                lo: b.0,
+                hi: b.1,
+                first: right as u32,
+                count: 0,
+            };
+            b
+        }
+    }
 }
 
 impl Bvh {
@@ -286,49 +350,70 @@ impl Bvh {
             let v = &vertices[i as usize * dim..(i as usize + 1) * dim];
             [v[0], v[1], if dim == 3 { v[2] } else { 0.0 }]
         };
-        let tris: Vec<Tri> = faces
-            .par_chunks_exact(3)
-            .map(|f| [point(f[0]), point(f[1]), point(f[2])])
-            .collect();
-        if tris
+        let tri_at = |i: usize| -> Tri {
+            let f = &faces[3 * i..3 * i + 3];
+            [point(f[0]), point(f[1]), point(f[2])]
+        };
+        let t = Self::from_parts(nf, tri_at);
+        if t.tris
             .par_iter()
             .any(|t| t.iter().flatten().any(|x| !x.is_finite()))
         {
             return bad("a triangle has a non-finite coordinate".into());
         }
-        Ok(Self::from_triangles(tris))
+        Ok(t)
     }
 
     /// The tree over `triangles` (finite corners; face `i` is `triangles[i]`).
     pub fn from_triangles(triangles: Vec<Tri>) -> Self {
-        let n = triangles.len();
+        Self::from_parts(triangles.len(), |i| triangles[i])
+    }
+
+    /// The tree over `n` triangles, triangle `i` given by `tri_at(i)`: centroids,
+    /// Morton order, then the triangles gathered once, in leaf order.
+    fn from_parts(n: usize, tri_at: impl Fn(usize) -> Tri + Sync) -> Self {
         if n == 0 {
             return Bvh {
                 nodes: Vec::new(),
                 tris: Vec::new(),
                 ids: Vec::new(),
                 slot: Vec::new(),
+                planes: Vec::new(),
             };
         }
-        let centroids: Vec<[f64; 3]> = triangles
-            .par_iter()
-            .map(|t| std::array::from_fn(|k| (t[0][k] + t[1][k] + t[2][k]) / 3.0))
+        let centroids: Vec<[f64; 3]> = (0..n)
+            .into_par_iter()
+            .map(|i| {
+                let t = tri_at(i);
+                std::array::from_fn(|k| (t[0][k] + t[1][k] + t[2][k]) / 3.0)
+            })
             .collect();
-        let order = morton_order(&centroids);
+        let (order, codes) = morton_sorted(&centroids);
         drop(centroids);
-        let tris: Vec<Tri> = order.par_iter().map(|&i| triangles[i as usize]).collect();
-        drop(triangles);
-        let mut nodes = vec![Node::default(); node_count(n)];
-        build(&mut nodes, 0, &tris, 0);
+        let tris: Vec<Tri> = order.par_iter().map(|&i| tri_at(i as usize)).collect();
+        let mut tasks = Vec::new();
+        let top = plan(&codes, 0, n, &mut tasks);
+        let built: Vec<Vec<Node>> = tasks
+            .par_iter()
+            .map(|&(s, e)| {
+                let mut v = Vec::with_capacity(e - s + 1);
+                build_seq(&mut v, &tris, &codes, s, e);
+                v
+            })
+            .collect();
+        let mut nodes = Vec::with_capacity(built.iter().map(Vec::len).sum::<usize>() + tasks.len());
+        assemble(&top, &built, &mut nodes);
         let mut slot = vec![0u32; n];
         for (s, &i) in order.iter().enumerate() {
             slot[i as usize] = s as u32;
         }
+        let planes = tris.par_iter().map(plane_of).collect();
         Bvh {
             nodes,
             tris,
             ids: order,
             slot,
+            planes,
         }
     }
 
@@ -426,9 +511,9 @@ impl Bvh {
             best_slot = s;
             best_face = hint;
         }
-        // The tree is balanced: < 2^32 triangles make at most 32 levels, and the
-        // stack holds one pending sibling per level.
-        let mut stack = [(0u32, 0.0f64); 64];
+        // Depth ≤ 63 code bits + 32 middle splits of equal codes; the stack holds
+        // one pending sibling per level.
+        let mut stack = [(0u32, 0.0f64); 100];
         let mut top = 1;
         stack[0] = (0, box_dist2(p, self.nodes[0].lo, self.nodes[0].hi));
         while top > 0 {
@@ -441,6 +526,15 @@ impl Bvh {
             let node = &self.nodes[ni as usize];
             if node.is_leaf() {
                 for s in node.slots() {
+                    // The plane's distance bounds the triangle's from below (with a
+                    // margin for rounding, so near-ties are still decided exactly).
+                    let pl = &self.planes[s];
+                    let (a, b, c) = (pl[0] * p[0], pl[1] * p[1], pl[2] * p[2]);
+                    let h = (a + b + c - pl[3]).abs();
+                    let lb = h - 4.0 * f64::EPSILON * (a.abs() + b.abs() + c.abs() + pl[3].abs());
+                    if lb > 0.0 && lb * lb > best_d * (1.0 + 1e-9) {
+                        continue;
+                    }
                     let t = &self.tris[s];
                     let q = closest_point_on_triangle(p, t[0], t[1], t[2]);
                     let e = dist2(p, q);
@@ -480,20 +574,6 @@ impl Bvh {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn node_counts_match_the_recursion() {
-        fn leaves(m: usize) -> usize {
-            if m <= LEAF_SIZE {
-                1
-            } else {
-                leaves(m / 2) + leaves(m - m / 2)
-            }
-        }
-        for m in 1..3000 {
-            assert_eq!(leaves_pair(m), (leaves(m), leaves(m + 1)), "m = {m}");
-        }
-    }
 
     #[test]
     fn boxes_hold_their_triangles_and_the_layout_is_complete() {
