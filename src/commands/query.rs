@@ -596,10 +596,7 @@ pub fn diff(_g: &Global, a: DiffArgs) -> Result<Status> {
         .map(|i| {
             let p = sample(a.seed, i as u64, lo, hi);
             let ia = fa.winding_number(p) > 0.5;
-            let ib = tb
-                .is_empty()
-                .then_some(false)
-                .unwrap_or_else(|| fb.winding_number(p) > 0.5);
+            let ib = fb.winding_number(p) > 0.5;
             (u64::from(ia && !ib), u64::from(ib && !ia))
         })
         .collect();

@@ -599,8 +599,8 @@ mod tests {
                     seen[s] = true;
                     assert_eq!(t.tris[s], tris[t.ids[s] as usize]);
                     for q in &t.tris[s] {
-                        for k in 0..3 {
-                            assert!(n.lo[k] <= q[k] && q[k] <= n.hi[k]);
+                        for (k, &x) in q.iter().enumerate() {
+                            assert!(n.lo[k] <= x && x <= n.hi[k]);
                         }
                     }
                 }
