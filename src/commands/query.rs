@@ -30,9 +30,11 @@ fn read_triangles(path: &Path, format: Option<&str>) -> Result<Loaded> {
     Ok(l)
 }
 
-/// The tree over a mesh's triangles.
+/// The tree over a mesh's triangles (the reader validated the mesh; the tree
+/// checks indices and coordinates of what it uses again).
 fn tree(l: &Loaded) -> Result<Bvh> {
-    Bvh::from_mesh(&l.mesh).map_err(|e| anyhow!("{}: {e}", l.path))
+    let m = &l.mesh;
+    Bvh::new(&m.vertices, m.dim, &m.faces).map_err(|e| anyhow!("{}: {e}", l.path))
 }
 
 /// The mesh as triangles, checked, with its tree.
