@@ -58,6 +58,10 @@ const COMMANDS: &[&[&str]] = &[
     &["wire", "from-mesh"],
     &["inflate"],
     &["tile"],
+    &["winding"],
+    &["distance"],
+    &["slice"],
+    &["diff"],
     &["completions"],
     &["man"],
 ];
