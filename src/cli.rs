@@ -162,6 +162,18 @@ pub enum Command {
     /// Exact convex hull (2D or 3D) of a mesh's vertices or a point set.
     #[command(after_help = HULL_AFTER)]
     Hull(HullArgs),
+    /// Assemble a FEM matrix (PyMesh's Assembler) to Matrix Market, .npz or .dmat.
+    #[command(after_help = ASSEMBLE_AFTER)]
+    Assemble(AssembleArgs),
+    /// Solve a sparse linear system A X = B (PyMesh's SparseSolver).
+    #[command(after_help = SOLVE_AFTER)]
+    Solve(SolveArgs),
+    /// Geodesic distance from a vertex by the heat method (PyMesh's geodesic.py).
+    #[command(after_help = GEODESIC_AFTER)]
+    Geodesic(GeodesicArgs),
+    /// Implicit mean-curvature flow (PyMesh's mean_curvature_flow.py).
+    #[command(after_help = SMOOTH_AFTER)]
+    Smooth(SmoothArgs),
     /// Print a shell completion script (generates completions/).
     #[command(hide = true)]
     Completions(CompletionsArgs),
@@ -826,6 +838,264 @@ pub struct HullArgs {
     /// Also put source_vertex (one input index per hull vertex) in the report.
     #[arg(long)]
     pub maps: bool,
+}
+
+// ---- FEM: assemble, solve, geodesic, smooth -------------------------------------------
+
+const ASSEMBLE_AFTER: &str = "\
+PyMesh's Assembler on linear elements: the tets of a mesh with voxels, else its triangles
+(2D, or a surface in 3D); quads and hexes are split first (as quad-to-tri / hex-to-tet).
+Material: isotropic, --young E --poisson NU (plane stress in 2D), --density RHO (scales
+stiffness, mass, lumped_mass and laplacian, as PyMesh). Unknowns of vector fields are
+node-major (component a of vertex i is row i*dim + a).
+TYPE: stiffness (nd x nd), mass (n x n, consistent), lumped_mass (diagonal, = libigl's
+barycentric), voronoi_mass (libigl's MASSMATRIX_TYPE_VORONOI, mixed Voronoi areas,
+triangles only), laplacian (PyMesh's sign: positive semidefinite), cotmatrix (libigl's sign:
+negative semidefinite, = -laplacian at density 1), graph_laplacian (-1 diagonal, 1/deg
+off), displacement_strain, elasticity_tensor, engineer_strain_stress, rigid_motion,
+gradient. Voigt order: 2D (xx, yy, xy), 3D (xx, yy, zz, yz, xz, xy).
+Output by extension: .mtx (Matrix Market coordinate; symmetric storage of the lower
+triangle for symmetric types unless --general), .npz (scipy.sparse.save_npz layout, CSR,
+uncompressed; scipy.sparse.load_npz reads it), .dmat (dense; at most 10^8 entries).
+Report: type, rows, cols, nnz, symmetric, num_vertices, num_elements, element,
+material; timings with --timings (assembly rate in nnz_per_second).
+
+Examples:
+  pymesh assemble laplacian bunny.obj -o L.mtx --report -
+  pymesh assemble stiffness part.msh -o K.npz --young 210e9 --poisson 0.3
+  pymesh assemble voronoi_mass bunny.obj -o M.mtx
+  pymesh assemble gradient square.obj -o G.dmat";
+
+/// FEM matrix types (PyMesh's names; `-` and `_` both accepted).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+#[value(rename_all = "snake_case")]
+pub enum FemMatrix {
+    Stiffness,
+    Mass,
+    #[value(alias = "lumped-mass")]
+    LumpedMass,
+    #[value(alias = "voronoi-mass")]
+    VoronoiMass,
+    Laplacian,
+    Cotmatrix,
+    #[value(alias = "graph-laplacian")]
+    GraphLaplacian,
+    #[value(alias = "displacement-strain")]
+    DisplacementStrain,
+    #[value(alias = "elasticity-tensor")]
+    ElasticityTensor,
+    #[value(alias = "engineer-strain-stress")]
+    EngineerStrainStress,
+    #[value(alias = "rigid-motion")]
+    RigidMotion,
+    Gradient,
+}
+
+/// Where a command writes its matrix and report.
+#[derive(Debug, Args, Clone)]
+#[command(next_help_heading = "Output")]
+pub struct MatrixOutput {
+    /// Output file: .mtx, .npz, .dmat (or .txt for solve). Written atomically.
+    #[arg(short, long, value_name = "PATH")]
+    pub output: PathBuf,
+    /// Output format: mtx, npz, dmat, txt (default: from the extension).
+    #[arg(short = 'f', long, value_name = "FORMAT")]
+    pub format: Option<String>,
+    /// Write the JSON report of the command to PATH (`-` = stdout).
+    #[arg(long, value_name = "PATH")]
+    pub report: Option<PathBuf>,
+    /// Pretty-print the report.
+    #[arg(long)]
+    pub pretty: bool,
+    /// Add timings (seconds) to the report.
+    #[arg(long)]
+    pub timings: bool,
+}
+
+/// The material options.
+#[derive(Debug, Args, Clone)]
+#[command(next_help_heading = "Material")]
+pub struct MaterialArgs {
+    /// Young's modulus E.
+    #[arg(long, default_value_t = 1.0, value_name = "E")]
+    pub young: f64,
+    /// Poisson's ratio (3D: below 0.5; 2D plane stress: below 1).
+    #[arg(
+        long,
+        default_value_t = 0.0,
+        value_name = "NU",
+        allow_negative_numbers = true
+    )]
+    pub poisson: f64,
+    /// Mass density.
+    #[arg(long, default_value_t = 1.0, value_name = "RHO")]
+    pub density: f64,
+}
+
+/// Options of `assemble`.
+#[derive(Debug, Args)]
+pub struct AssembleArgs {
+    /// Matrix type.
+    #[arg(value_enum, value_name = "TYPE")]
+    pub matrix: FemMatrix,
+    /// Input mesh (`-` = stdin).
+    #[arg(value_name = "MESH")]
+    pub input: PathBuf,
+    /// Input format override.
+    #[command(flatten)]
+    pub format: InputFormat,
+    /// Output.
+    #[command(flatten)]
+    pub out: MatrixOutput,
+    /// Material.
+    #[command(flatten)]
+    pub material: MaterialArgs,
+    /// Store symmetric matrices in full ("general") in Matrix Market.
+    #[arg(long)]
+    pub general: bool,
+}
+
+const SOLVE_AFTER: &str = "\
+PyMesh's SparseSolver. A: Matrix Market (.mtx coordinate or array). B: .mtx, .dmat or .txt
+(whitespace-separated numbers, one row per line; a single line or column is a vector);
+one column per right-hand side. X is written as .dmat, .txt or .mtx (array) by extension.
+Solvers: LLT (sparse Cholesky, SPD only; a non-symmetric or non-positive-definite A is an
+error), LDLT (symmetric, no pivoting), LU (SparseLU, partial pivoting), QR (SparseQR,
+least squares for tall A), CG (SPD), LSCG (least-squares CG on the normal equations), and
+BiCGSTAB (also BiCG). Iterative solvers stop when |b - Ax| <= tolerance |b| (LSCG:
+|A'(b - Ax)| <= tolerance |A'b|) and fail (exit 2) after --max-iterations (default twice
+the number of columns, as PyMesh); preconditioner: jacobi (default), ic0 (incomplete
+Cholesky, CG and BiCGSTAB) or none. Direct solves by faer.
+Report: solver, rows, cols, nnz, nrhs, residual (max over columns of |b - Ax|/|b|),
+normal_residual, iterations, preconditioner, tolerance; timings with --timings.
+
+Examples:
+  pymesh solve A.mtx b.txt -o x.txt --solver LLT --report -
+  pymesh solve A.mtx B.dmat -o X.dmat --solver CG --tolerance 1e-12 --preconditioner ic0
+  pymesh solve A.mtx b.mtx -o x.mtx --solver QR";
+
+/// The solvers of `solve`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FemSolver {
+    #[value(name = "LLT", alias = "llt", alias = "cholmod")]
+    Llt,
+    #[value(name = "LDLT", alias = "ldlt")]
+    Ldlt,
+    #[value(name = "LU", alias = "lu", alias = "SparseLU", alias = "sparse-lu")]
+    Lu,
+    #[value(name = "QR", alias = "qr", alias = "SparseQR", alias = "sparse-qr")]
+    Qr,
+    #[value(name = "CG", alias = "cg")]
+    Cg,
+    #[value(name = "LSCG", alias = "lscg")]
+    Lscg,
+    #[value(name = "BiCGSTAB", alias = "bicgstab", alias = "BiCG", alias = "bicg")]
+    Bicgstab,
+}
+
+/// Preconditioners of the iterative solvers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FemPreconditioner {
+    None,
+    Jacobi,
+    Ic0,
+}
+
+/// Options of `solve`.
+#[derive(Debug, Args)]
+pub struct SolveArgs {
+    /// The matrix A (.mtx).
+    #[arg(value_name = "A")]
+    pub a: PathBuf,
+    /// The right-hand side(s) B (.mtx, .dmat, .txt).
+    #[arg(value_name = "B")]
+    pub b: PathBuf,
+    /// Output.
+    #[command(flatten)]
+    pub out: MatrixOutput,
+    /// The solver.
+    #[arg(long, value_enum, default_value = "LLT")]
+    pub solver: FemSolver,
+    /// Relative residual at which iterative solvers stop.
+    #[arg(long, default_value_t = 1e-10)]
+    pub tolerance: f64,
+    /// Iteration limit of iterative solvers (default: 2 x columns).
+    #[arg(long, value_name = "N")]
+    pub max_iterations: Option<usize>,
+    /// Preconditioner of iterative solvers.
+    #[arg(long, value_enum, default_value = "jacobi")]
+    pub preconditioner: FemPreconditioner,
+}
+
+const GEODESIC_AFTER: &str = "\
+Geodesics in heat (Crane, Weischedel & Wardetzky 2013), as PyMesh's geodesic.py: solve
+(M + tL) u = delta_source with t = (time factor) x (mean edge length)^2, normalise
+X = -grad u / |grad u| per element, then solve L phi = div X with phi(source) = 0 (sparse
+Cholesky for both). Triangles (surfaces or 2D) or tets. Output: the mesh with the vertex
+attributes phi (the distance) and u (the heat); vertices not connected to the source get
+phi = -1. Formats without attributes (OBJ, STL, OFF) drop them with a warning: use PLY or MSH.
+Report: num_vertices, num_reached, source, time_step, max_distance, residual.
+
+Examples:
+  pymesh geodesic bunny.obj --source 0 -o bunny_dist.ply --report -
+  pymesh geodesic ball.msh --source 12 --time-factor 4 -o ball_dist.msh";
+
+/// Options of `geodesic`.
+#[derive(Debug, Args)]
+pub struct GeodesicArgs {
+    /// Input mesh (`-` = stdin).
+    #[arg(value_name = "MESH")]
+    pub input: PathBuf,
+    /// Input format override.
+    #[command(flatten)]
+    pub format: InputFormat,
+    /// Output.
+    #[command(flatten)]
+    pub out: OutputArgs,
+    /// Source vertex.
+    #[arg(long, default_value_t = 0, value_name = "V")]
+    pub source: usize,
+    /// Heat time in units of the squared mean edge length (Crane et al.'s m; 1 = t = h^2).
+    #[arg(long, default_value_t = 1.0, value_name = "M")]
+    pub time_factor: f64,
+}
+
+const SMOOTH_AFTER: &str = "\
+Implicit mean-curvature flow as PyMesh's mean_curvature_flow.py, in the conformalized form
+of Kazhdan, Solomon & Ben-Chen 2012: the cotangent Laplacian L of the input is kept and
+only the lumped mass M is updated, each step solving (M + dt L) v' = M v (sparse
+Cholesky); --use-graph-laplacian uses the graph Laplacian instead (LU). After every step
+the vertices are normalised into the unit ball (centroid at the origin, farthest vertex at
+distance 1), as the script does; a failed step is retried with half the time step.
+Triangles only (a surface or 2D mesh); connectivity and attributes are kept.
+Report: num_vertices, num_faces, iterations, time_step (of the last step), num_halvings,
+residual.
+
+Examples:
+  pymesh smooth bunny.obj --time-step 0.001 --iterations 10 -o smooth.ply
+  pymesh smooth scan.ply --iterations 5 --use-graph-laplacian -o scan_smooth.ply";
+
+/// Options of `smooth`.
+#[derive(Debug, Args)]
+pub struct SmoothArgs {
+    /// Input mesh (`-` = stdin).
+    #[arg(value_name = "MESH")]
+    pub input: PathBuf,
+    /// Input format override.
+    #[command(flatten)]
+    pub format: InputFormat,
+    /// Output.
+    #[command(flatten)]
+    pub out: OutputArgs,
+    /// Time step.
+    #[arg(long, default_value_t = 0.001, value_name = "DT")]
+    pub time_step: f64,
+    /// Number of steps (PyMesh's --num-itrs).
+    #[arg(long, default_value_t = 1, value_name = "N", alias = "num-itrs")]
+    pub iterations: usize,
+    /// Use the graph Laplacian instead of the cotangent Laplacian.
+    #[arg(long)]
+    pub use_graph_laplacian: bool,
 }
 
 /// Options of `completions`.

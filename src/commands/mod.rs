@@ -5,6 +5,7 @@ mod boolean;
 mod check;
 mod cleanup;
 mod convert;
+mod fem;
 mod generate;
 mod generated;
 mod highlight;
@@ -51,6 +52,10 @@ pub fn run(cli: Cli) -> Result<Status> {
         Command::Minkowski(args) => solid::minkowski(g, args),
         Command::Offset(args) => planar::offset(g, args),
         Command::Hull(args) => hull::run(g, args),
+        Command::Assemble(args) => fem::assemble(g, args),
+        Command::Solve(args) => fem::solve(g, args),
+        Command::Geodesic(args) => fem::geodesic(g, args),
+        Command::Smooth(args) => fem::smooth(g, args),
         Command::Triangulate(args) => triangulate::run(g, args),
         Command::Retriangulate(args) => triangulate::retriangulate(g, args),
         Command::Submesh(args) => cleanup::submesh(g, args),

@@ -122,8 +122,8 @@ fn write_zip(members: &[(&str, Vec<u8>)], w: &mut dyn Write) -> Result<(), FemEr
         central.extend_from_slice(&size.to_le_bytes());
         central.extend_from_slice(&size.to_le_bytes());
         central.extend_from_slice(&(name.len() as u16).to_le_bytes());
-        central.extend_from_slice(&[0u8; 8]); // extra, comment, disk
-        central.extend_from_slice(&[0u8; 6]); // internal, external attributes
+        central.extend_from_slice(&[0u8; 8]); // extra and comment lengths, disk, internal attributes
+        central.extend_from_slice(&[0u8; 4]); // external attributes
         central.extend_from_slice(&off.to_le_bytes());
         central.extend_from_slice(name.as_bytes());
         offset += local.len() as u64 + body.len() as u64;

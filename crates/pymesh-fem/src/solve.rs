@@ -508,6 +508,12 @@ fn ic0_numeric(n: usize, indptr: &[usize], indices: &[u32], val: &mut [f64]) -> 
     true
 }
 
+/// b − A x.
+fn true_residual(a: &SparseMatrix, b: &[f64], x: &[f64]) -> Vec<f64> {
+    let ax = a.mul_vec(x);
+    b.iter().zip(&ax).map(|(b, y)| b - y).collect()
+}
+
 fn no_conv(solver: &'static str, residual: f64, iterations: usize, tolerance: f64) -> FemError {
     FemError::NoConvergence {
         solver,
@@ -538,7 +544,15 @@ fn cg(
     let mut ap = vec![0.0; n];
     for it in 0..max_it {
         if norm2(&r) <= tol * nb {
-            return Ok((x, it));
+            // The recursive residual drifts from b − Ax: stop on the true one, else
+            // restart from it.
+            r = true_residual(a, b, &x);
+            if norm2(&r) <= tol * nb {
+                return Ok((x, it));
+            }
+            z = m.apply(&r);
+            p.clone_from(&z);
+            rz = dot(&r, &z);
         }
         a.mul_vec_into(&p, &mut ap);
         let pap = dot(&p, &ap);
@@ -583,7 +597,7 @@ fn bicgstab(
         return Ok((x, 0));
     }
     let mut r = b.to_vec();
-    let r0 = r.clone();
+    let mut r0 = r.clone();
     let (mut rho, mut alpha, mut omega) = (1.0, 1.0, 1.0);
     let mut v = vec![0.0; n];
     let mut p = vec![0.0; n];
@@ -591,7 +605,15 @@ fn bicgstab(
     let mut t = vec![0.0; n];
     for it in 0..max_it {
         if norm2(&r) <= tol * nb {
-            return Ok((x, it));
+            r = true_residual(a, b, &x);
+            if norm2(&r) <= tol * nb {
+                return Ok((x, it));
+            }
+            // Restart from the true residual.
+            r0.clone_from(&r);
+            (rho, alpha, omega) = (1.0, 1.0, 1.0);
+            v.fill(0.0);
+            p.fill(0.0);
         }
         let rho_new = dot(&r0, &r);
         if rho_new == 0.0 || omega == 0.0 {
@@ -617,10 +639,13 @@ fn bicgstab(
             s[i] = r[i] - alpha * v[i];
         }
         if norm2(&s) <= tol * nb {
+            let mut xs = x.clone();
             for i in 0..n {
-                x[i] += alpha * y[i];
+                xs[i] += alpha * y[i];
             }
-            return Ok((x, it + 1));
+            if norm2(&true_residual(a, b, &xs)) <= tol * nb {
+                return Ok((xs, it + 1));
+            }
         }
         let zs = m.apply(&s);
         a.mul_vec_into(&zs, &mut t);
@@ -662,7 +687,14 @@ fn cgls(
     let mut q = vec![0.0; a.rows];
     for it in 0..max_it {
         if norm2(&s) <= tol * ns0 {
-            return Ok((x, it));
+            r = true_residual(a, b, &x);
+            at.mul_vec_into(&r, &mut s);
+            if norm2(&s) <= tol * ns0 {
+                return Ok((x, it));
+            }
+            z = m.apply(&s);
+            p.clone_from(&z);
+            gamma = dot(&s, &z);
         }
         a.mul_vec_into(&p, &mut q);
         let qq = dot(&q, &q);
