@@ -64,6 +64,10 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand retriangulate 'Refine a planar triangle mesh under an area bound (PyMesh''s retriangulate.py)'
             cand minkowski 'Minkowski sum of a closed mesh with a polyline, exactly'
             cand hull 'Exact convex hull (2D or 3D) of a mesh''s vertices or a point set'
+            cand assemble 'Assemble a FEM matrix (PyMesh''s Assembler) to Matrix Market, .npz or .dmat'
+            cand solve 'Solve a sparse linear system A X = B (PyMesh''s SparseSolver)'
+            cand geodesic 'Geodesic distance from a vertex by the heat method (PyMesh''s geodesic.py)'
+            cand smooth 'Implicit mean-curvature flow (PyMesh''s mean_curvature_flow.py)'
             cand completions 'Print a shell completion script (generates completions/)'
             cand man 'Write man pages into a directory (generates man/)'
             cand help 'Print this message or the help of the given subcommand(s)'
@@ -1209,6 +1213,106 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand -V 'Print version'
             cand --version 'Print version'
         }
+        &'pymesh;assemble'= {
+            cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
+            cand -o 'Output file: .mtx, .npz, .dmat (or .txt for solve). Written atomically'
+            cand --output 'Output file: .mtx, .npz, .dmat (or .txt for solve). Written atomically'
+            cand -f 'Output format: mtx, npz, dmat, txt (default: from the extension)'
+            cand --format 'Output format: mtx, npz, dmat, txt (default: from the extension)'
+            cand --report 'Write the JSON report of the command to PATH (`-` = stdout)'
+            cand --young 'Young''s modulus E'
+            cand --poisson 'Poisson''s ratio (3D: below 0.5; 2D plane stress: below 1)'
+            cand --density 'Mass density'
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --pretty 'Pretty-print the report'
+            cand --timings 'Add timings (seconds) to the report'
+            cand --general 'Store symmetric matrices in full ("general") in Matrix Market'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help'
+            cand --help 'Print help'
+            cand -V 'Print version'
+            cand --version 'Print version'
+        }
+        &'pymesh;solve'= {
+            cand -o 'Output file: .mtx, .npz, .dmat (or .txt for solve). Written atomically'
+            cand --output 'Output file: .mtx, .npz, .dmat (or .txt for solve). Written atomically'
+            cand -f 'Output format: mtx, npz, dmat, txt (default: from the extension)'
+            cand --format 'Output format: mtx, npz, dmat, txt (default: from the extension)'
+            cand --report 'Write the JSON report of the command to PATH (`-` = stdout)'
+            cand --solver 'The solver'
+            cand --tolerance 'Relative residual at which iterative solvers stop'
+            cand --max-iterations 'Iteration limit of iterative solvers (default: 2 x columns)'
+            cand --preconditioner 'Preconditioner of iterative solvers'
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --pretty 'Pretty-print the report'
+            cand --timings 'Add timings (seconds) to the report'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help'
+            cand --help 'Print help'
+            cand -V 'Print version'
+            cand --version 'Print version'
+        }
+        &'pymesh;geodesic'= {
+            cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
+            cand -o 'Output file, `-` for stdout. Written atomically'
+            cand --output 'Output file, `-` for stdout. Written atomically'
+            cand -f 'Output format (default: from the output extension; required for stdout)'
+            cand --format 'Output format (default: from the output extension; required for stdout)'
+            cand --quantization 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)'
+            cand --msh-version 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1'
+            cand --report 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)'
+            cand --source 'Source vertex'
+            cand --time-factor 'Heat time in units of the squared mean edge length (Crane et al.''s m; 1 = t = h^2)'
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --ascii 'Write the text encoding of a format that has a binary one (PLY, STL)'
+            cand --float 'Write 32-bit floats instead of doubles'
+            cand --pretty 'Pretty-print the report'
+            cand --timings 'Add timings (seconds) to the report; off by default so reports are reproducible'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help'
+            cand --help 'Print help'
+            cand -V 'Print version'
+            cand --version 'Print version'
+        }
+        &'pymesh;smooth'= {
+            cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
+            cand -o 'Output file, `-` for stdout. Written atomically'
+            cand --output 'Output file, `-` for stdout. Written atomically'
+            cand -f 'Output format (default: from the output extension; required for stdout)'
+            cand --format 'Output format (default: from the output extension; required for stdout)'
+            cand --quantization 'Draco (.drc) position quantization in bits (default: none, positions stored losslessly)'
+            cand --msh-version 'Gmsh version for .msh output: 2.2 (PyMesh''s) or 4.1'
+            cand --report 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)'
+            cand --time-step 'Time step'
+            cand --iterations 'Number of steps (PyMesh''s --num-itrs)'
+            cand -j 'Worker threads (default: all cores). Output is identical for any value'
+            cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --ascii 'Write the text encoding of a format that has a binary one (PLY, STL)'
+            cand --float 'Write 32-bit floats instead of doubles'
+            cand --pretty 'Pretty-print the report'
+            cand --timings 'Add timings (seconds) to the report; off by default so reports are reproducible'
+            cand --use-graph-laplacian 'Use the graph Laplacian instead of the cotangent Laplacian'
+            cand -q 'Print less (no warnings, no progress, no check summary)'
+            cand --quiet 'Print less (no warnings, no progress, no check summary)'
+            cand -v 'Print more about what is done (repeatable)'
+            cand --verbose 'Print more about what is done (repeatable)'
+            cand -h 'Print help'
+            cand --help 'Print help'
+            cand -V 'Print version'
+            cand --version 'Print version'
+        }
         &'pymesh;completions'= {
             cand -j 'Worker threads (default: all cores). Output is identical for any value'
             cand --threads 'Worker threads (default: all cores). Output is identical for any value'
@@ -1270,6 +1374,10 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand retriangulate 'Refine a planar triangle mesh under an area bound (PyMesh''s retriangulate.py)'
             cand minkowski 'Minkowski sum of a closed mesh with a polyline, exactly'
             cand hull 'Exact convex hull (2D or 3D) of a mesh''s vertices or a point set'
+            cand assemble 'Assemble a FEM matrix (PyMesh''s Assembler) to Matrix Market, .npz or .dmat'
+            cand solve 'Solve a sparse linear system A X = B (PyMesh''s SparseSolver)'
+            cand geodesic 'Geodesic distance from a vertex by the heat method (PyMesh''s geodesic.py)'
+            cand smooth 'Implicit mean-curvature flow (PyMesh''s mean_curvature_flow.py)'
             cand completions 'Print a shell completion script (generates completions/)'
             cand man 'Write man pages into a directory (generates man/)'
             cand help 'Print this message or the help of the given subcommand(s)'
@@ -1363,6 +1471,14 @@ set edit:completion:arg-completer[pymesh] = {|@words|
         &'pymesh;help;minkowski'= {
         }
         &'pymesh;help;hull'= {
+        }
+        &'pymesh;help;assemble'= {
+        }
+        &'pymesh;help;solve'= {
+        }
+        &'pymesh;help;geodesic'= {
+        }
+        &'pymesh;help;smooth'= {
         }
         &'pymesh;help;completions'= {
         }

@@ -6,6 +6,7 @@ mod cleanup;
 mod common;
 mod corpus;
 mod errors;
+mod fem;
 mod generate;
 mod generated;
 mod help;

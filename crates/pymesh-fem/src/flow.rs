@@ -58,12 +58,21 @@ pub fn mean_curvature_flow(
     };
     let mut step = dt;
     let opts = SolverOptions::default();
+    // Vertices no element uses have no mass: they are left where they are.
+    let mut used = vec![false; n];
+    for &i in el.nodes {
+        used[i as usize] = true;
+    }
+    let keep: Vec<usize> = (0..n).filter(|&i| used[i]).collect();
+    let op = op.principal_submatrix(&keep);
     for _ in 0..iterations {
         let current = Elements { vertices, ..*el };
-        let m = lumped_mass(&current, 1.0)?;
+        let m = lumped_mass(&current, 1.0)?.principal_submatrix(&keep);
         let rhs: Vec<f64> = {
             let md = m.diagonal_values();
-            (0..n * d).map(|k| md[k / d] * vertices[k]).collect()
+            (0..keep.len() * d)
+                .map(|k| md[k / d] * vertices[keep[k / d] * d + k % d])
+                .collect()
         };
         let mut tries = 0;
         let x = loop {
@@ -82,7 +91,9 @@ pub fn mean_curvature_flow(
                 Err(e) => return Err(e),
             }
         };
-        vertices.copy_from_slice(&x);
+        for (c, &i) in keep.iter().enumerate() {
+            vertices[i * d..(i + 1) * d].copy_from_slice(&x[c * d..(c + 1) * d]);
+        }
         normalize(vertices, d, el);
         info.iterations += 1;
         info.time_step = step;
