@@ -2088,6 +2088,187 @@ for _kind in ("uniform", "sphere"):
     add_hull(_kind)
 
 # ----------------------------------------------------------------------------------------------
+# fem/*: FEM assembly (issue 12) and sparse solves
+# ----------------------------------------------------------------------------------------------
+# Assembly: the 1M-triangle torus (binary PLY) and the 1M-tet box (MSH 2.2 binary); pymesh is
+# timed by its report's "assemble" timing (assembly alone; reading and writing excluded), libigl
+# in-process (cotmatrix / massmatrix on arrays already in memory). Solves: the screened Poisson
+# system (L + M) x = M·x₀ of a torus with ~100k and ~1M vertices (L the cotangent Laplacian, M the
+# barycentric mass; SPD), written once as Matrix Market; pymesh timed by the report's "solve"
+# timing, scipy's spsolve (SuperLU) and cg in-process.
+
+FEM_ASSEMBLY_RATE = 20e6   # issue 12: ≥ 20 M non-zeros/s
+FEM_POISSON_GRIDS = {"100k": (400, 250), "1M": (1000, 1000)}
+_fem_cache = {}
+
+
+def _fem_surface():
+    if "surface" not in _fem_cache:
+        path = torus_file("ply-binary")
+        V, F = load_tri(path)
+        _fem_cache["surface"] = (path, V, F)
+    return _fem_cache["surface"]
+
+
+def _fem_volume():
+    if "volume" not in _fem_cache:
+        import meshio
+        import numpy as np
+        path = volume_file("msh22-binary")
+        with quiet():
+            m = meshio.read(path)
+        _fem_cache["volume"] = (path, np.asarray(m.points, dtype=float),
+                                np.asarray(m.cells_dict["tetra"], dtype=np.int64))
+    return _fem_cache["volume"]
+
+
+def _verify_fem_assembly(p):
+    with open(p["report"]) as fh:
+        r = json.load(fh)
+    t = r["timings"]
+    p.setdefault("info", []).append(
+        "pymesh %s: %dx%d, nnz %d, assembly %.3f s = %.1f M nnz/s (read %.2f s, write %.2f s)" % (
+            r["type"], r["rows"], r["cols"], r["nnz"], t["assemble"], r["nnz"] / t["assemble"] / 1e6,
+            t["read"], t["write"]))
+    return None
+
+
+def add_fem_assembly(kind, mesh):
+    def prep():
+        path, V, F = _fem_surface() if mesh == "surface" else _fem_volume()
+        ext = "npz"
+        return {"size": "%s %s" % (human_count(len(F)), "tri" if mesh == "surface" else "tet"),
+                "path": path, "V": V, "F": F, "bytes": os.path.getsize(path),
+                "out": workdir("fem_%s_%s.%s" % (kind, mesh, ext)),
+                "report": workdir("fem_%s_%s.json" % (kind, mesh)), "elems": len(F)}
+
+    def igl_lap(p):
+        import igl
+        return igl.cotmatrix(p["V"], p["F"])
+
+    def igl_mass(p):
+        import igl
+        t = igl.MASSMATRIX_TYPE_VORONOI if mesh == "surface" else igl.MASSMATRIX_TYPE_BARYCENTRIC
+        return igl.massmatrix(p["V"], p["F"], t)
+
+    peers = {"laplacian": {"libigl": igl_lap},
+             "mass": {"libigl": igl_mass},
+             "stiffness": {}}[kind]
+    pm_kind = {"laplacian": "laplacian", "stiffness": "stiffness",
+               "mass": "voronoi_mass" if mesh == "surface" else "lumped_mass"}[kind]
+    if kind == "stiffness" and mesh == "surface":
+        return  # elasticity needs a solid: the tet box only
+    register(Workload(
+        name="fem/%s-%s" % (kind, mesh),
+        prepare=prep,
+        pymesh=lambda p: ["assemble", pm_kind, p["path"], "-o", p["out"], "--young", "1000",
+                          "--poisson", "0.3", "--timings", "--report", p["report"]],
+        peers=peers,
+        report_time="assemble",
+        elem_rate="tri" if mesh == "surface" else "tet",
+        quick=kind == "laplacian",
+        note="assemble %s on the %s (pymesh: `assemble %s`, timed by the report's assembly time; "
+             "%s)" % (kind, "1M-triangle torus" if mesh == "surface" else "1M-tet box", pm_kind,
+                      {"laplacian": "libigl: cotmatrix(V, F)",
+                       "mass": "libigl: massmatrix(V, F, %s)" % (
+                           "VORONOI" if mesh == "surface" else "BARYCENTRIC"),
+                       "stiffness": "no peer assembles linear elasticity"}[kind]),
+        verify=_verify_fem_assembly,
+    ))
+
+
+for _mesh in ("surface", "volume"):
+    for _kind in ("laplacian", "mass", "stiffness"):
+        add_fem_assembly(_kind, _mesh)
+
+
+def fem_poisson(size):
+    """(A.mtx path, b.txt path, A csr, b) of the screened Poisson system of a torus, cached."""
+    import numpy as np
+    import scipy.io
+    import scipy.sparse as sp
+    key = "poisson_" + size
+    if key in _fem_cache:
+        return _fem_cache[key]
+    nu, nv = FEM_POISSON_GRIDS[size]
+    a_path = os.path.join(INPUTS, "poisson_%s.mtx" % size)
+    b_path = os.path.join(INPUTS, "poisson_%s_b.txt" % size)
+    stamp = a_path + ".ok"
+    want = "v%s poisson %d %d" % (INPUT_VERSION, nu, nv)
+    if os.path.exists(a_path) and os.path.exists(b_path) and os.path.exists(stamp) \
+            and open(stamp).read() == want:
+        A = sp.csr_matrix(scipy.io.mmread(a_path))
+        b = np.loadtxt(b_path)
+    else:
+        import igl
+        os.makedirs(INPUTS, exist_ok=True)
+        V, F = torus(nu, nv)
+        log("  generating %s (%d vertices) ..." % (os.path.basename(a_path), len(V)))
+        M = igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_BARYCENTRIC)
+        A = sp.csr_matrix(-igl.cotmatrix(V, F) + M)
+        b = M @ V[:, 0]
+        scipy.io.mmwrite(a_path + ".tmp.mtx", A, symmetry="symmetric")
+        os.replace(a_path + ".tmp.mtx", a_path)
+        np.savetxt(b_path, b, fmt="%.17g")
+        with open(stamp, "w") as fh:
+            fh.write(want)
+    _fem_cache[key] = (a_path, b_path, A, b)
+    return _fem_cache[key]
+
+
+def _verify_fem_solve(p):
+    import numpy as np
+    with open(p["report"]) as fh:
+        r = json.load(fh)
+    x = np.loadtxt(p["out"])
+    err = float(np.linalg.norm(p["A"] @ x - p["b"]) / np.linalg.norm(p["b"]))
+    p.setdefault("info", []).append(
+        "pymesh %s: n=%d nnz=%d, solve %.3f s (read %.2f s), residual %.1e (numpy check %.1e), "
+        "%d iterations" % (r["solver"], r["rows"], r["nnz"], r["timings"]["solve"],
+                           r["timings"]["read"], r["residual"], err, r["iterations"]))
+    return None if err < 1e-8 else "residual %.1e" % err
+
+
+def add_fem_solve(solver, size):
+    def prep():
+        a_path, b_path, A, b = fem_poisson(size)
+        return {"size": "%s rows, %s nnz" % (human_count(A.shape[0]), human_count(A.nnz)),
+                "A": A, "b": b, "a_path": a_path, "b_path": b_path, "bytes": os.path.getsize(a_path),
+                "out": workdir("fem_x_%s_%s.txt" % (solver, size)),
+                "report": workdir("fem_x_%s_%s.json" % (solver, size))}
+
+    def spsolve(p):
+        import scipy.sparse as sp
+        import scipy.sparse.linalg as spl
+        return spl.spsolve(sp.csc_matrix(p["A"]), p["b"])
+
+    def cg(p):
+        import scipy.sparse.linalg as spl
+        x, info = spl.cg(p["A"], p["b"], rtol=1e-10, maxiter=20 * p["A"].shape[0])
+        return x
+
+    extra = [] if solver == "LLT" else ["--tolerance", "1e-10", "--preconditioner", "jacobi"]
+    register(Workload(
+        name="fem/%s-poisson-%s" % (solver.lower(), size),
+        prepare=prep,
+        pymesh=lambda p: ["solve", p["a_path"], p["b_path"], "-o", p["out"], "--solver", solver,
+                          *extra, "--timings", "--report", p["report"]],
+        peers={"scipy": spsolve} if solver == "LLT" else {"scipy": cg},
+        report_time="solve",
+        quick=size == "100k",
+        note="screened Poisson (L + M) x = M·x₀ on a torus (%s vertices). pymesh: solve --solver %s "
+             "(timed by the report's solve time; reading the .mtx excluded); scipy: %s" % (
+                 size, solver, "sparse.linalg.spsolve (SuperLU, COLAMD)" if solver == "LLT" else
+                 "sparse.linalg.cg(rtol=1e-10), unpreconditioned; pymesh CG with Jacobi"),
+        verify=_verify_fem_solve,
+    ))
+
+
+for _size in ("100k", "1M"):
+    for _solver in ("LLT", "CG"):
+        add_fem_solve(_solver, _size)
+
+# ----------------------------------------------------------------------------------------------
 # Running and reporting
 # ----------------------------------------------------------------------------------------------
 

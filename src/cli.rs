@@ -967,7 +967,8 @@ BiCGSTAB (also BiCG). Iterative solvers stop when |b - Ax| <= tolerance |b| (LSC
 the number of columns, as PyMesh); preconditioner: jacobi (default), ic0 (incomplete
 Cholesky, CG and BiCGSTAB) or none. Direct solves by faer.
 Report: solver, rows, cols, nnz, nrhs, residual (max over columns of |b - Ax|/|b|),
-normal_residual, iterations, preconditioner, tolerance; timings with --timings.
+normal_residual (QR, LSCG: |A'(b - Ax)|/|A'b|), iterations, preconditioner, tolerance; timings with
+--timings.
 
 Examples:
   pymesh solve A.mtx b.txt -o x.txt --solver LLT --report -

@@ -132,7 +132,7 @@ fn write_sparse(path: &Path, fmt: MatFormat, m: &SparseMatrix, symmetric: bool) 
         MatFormat::Mtx => write_atomically(path, |w| Ok(mtx::write_sparse(m, symmetric, w)?)),
         MatFormat::Npz => write_atomically(path, |w| Ok(pymesh_fem::npz::write_csr(m, w)?)),
         MatFormat::Dmat | MatFormat::Txt => {
-            let n = m.rows.checked_mul(m.cols).unwrap_or(usize::MAX);
+            let n = m.rows.saturating_mul(m.cols);
             if n > MAX_DENSE {
                 bail!(
                     "a {}×{} matrix is too large to write densely; use .mtx or .npz",
@@ -412,7 +412,9 @@ pub fn solve(_g: &Global, a: SolveArgs) -> Result<Status> {
         f.insert("nnz".into(), json!(am.nnz()));
         f.insert("nrhs".into(), json!(bc));
         f.insert("residual".into(), json!(info.residual));
-        f.insert("normal_residual".into(), json!(info.normal_residual));
+        if matches!(solver, Solver::Qr | Solver::Lscg) || am.rows != am.cols {
+            f.insert("normal_residual".into(), json!(info.normal_residual));
+        }
         f.insert("iterations".into(), json!(info.iterations));
         if solver.is_iterative() {
             f.insert(

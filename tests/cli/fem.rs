@@ -400,10 +400,10 @@ fn geodesic_on_the_unit_sphere_is_the_great_circle_distance() {
         .values;
     let src = m.vertex(7).to_vec();
     let mut err = 0.0;
-    for i in 0..m.num_vertices() {
+    for (i, &d) in phi.iter().enumerate() {
         let p = m.vertex(i);
         let c: f64 = (0..3).map(|a| p[a] * src[a]).sum::<f64>().clamp(-1.0, 1.0);
-        err += (phi[i] - c.acos()).abs();
+        err += (d - c.acos()).abs();
     }
     err /= m.num_vertices() as f64;
     assert_eq!(phi[7], 0.0);

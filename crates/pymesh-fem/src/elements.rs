@@ -143,9 +143,9 @@ impl<'a> Elements<'a> {
                 }
                 let nh = scale(nrm, 1.0 / a2);
                 // ∇φ_i = n̂ × (edge opposite i, counter-clockwise) / (2A).
-                for i in 0..3 {
+                for (i, gi) in g.iter_mut().enumerate().take(3) {
                     let (j, k) = ((i + 1) % 3, (i + 2) % 3);
-                    g[i] = scale(cross(nh, sub(p(k), p(j))), 1.0 / a2);
+                    *gi = scale(cross(nh, sub(p(k), p(j))), 1.0 / a2);
                 }
                 Ok((g, 0.5 * a2))
             }
@@ -159,9 +159,7 @@ impl<'a> Elements<'a> {
                 g[1] = scale(cross(b, c), 1.0 / det);
                 g[2] = scale(cross(c, a), 1.0 / det);
                 g[3] = scale(cross(a, b), 1.0 / det);
-                for x in 0..3 {
-                    g[0][x] = -(g[1][x] + g[2][x] + g[3][x]);
-                }
+                g[0] = std::array::from_fn(|x| -(g[1][x] + g[2][x] + g[3][x]));
                 Ok((g, det.abs() / 6.0))
             }
         }

@@ -111,7 +111,8 @@ impl Default for SolverOptions {
 pub struct SolveInfo {
     /// max over columns of ‖b − Ax‖ / ‖b‖ (computed after the solve; 0 for b = 0).
     pub residual: f64,
-    /// max over columns of ‖Aᵀ(b − Ax)‖ / ‖Aᵀb‖ (what least squares minimises).
+    /// max over columns of ‖Aᵀ(b − Ax)‖ / ‖Aᵀb‖ (what least squares minimises; computed
+    /// for QR, LSCG and non-square matrices, else 0).
     pub normal_residual: f64,
     /// Iterations (max over columns; 0 for direct solvers).
     pub iterations: usize,
@@ -184,12 +185,12 @@ pub fn solve(
                 ": CG needs a symmetric matrix".into(),
             ));
         }
-        if solver == Solver::Cg {
-            if let Some(i) = a.diagonal_values().iter().position(|&d| d <= 0.0) {
-                return Err(FemError::NotPositiveDefinite(format!(
-                    ": diagonal entry {i} is not positive"
-                )));
-            }
+        if solver == Solver::Cg
+            && let Some(i) = a.diagonal_values().iter().position(|&d| d <= 0.0)
+        {
+            return Err(FemError::NotPositiveDefinite(format!(
+                ": diagonal entry {i} is not positive"
+            )));
         }
         let pre = match (solver, opts.preconditioner) {
             (_, Preconditioner::None) => Pre::None,
@@ -223,8 +224,13 @@ pub fn solve(
             )));
         }
     }
-    // Residuals of the result, for every solver.
-    let at = a.transpose();
+    // Residuals of the result, for every solver; the normal-equation one for least squares.
+    let least_squares = matches!(solver, Solver::Qr | Solver::Lscg) || !square;
+    let at = if least_squares {
+        a.transpose()
+    } else {
+        SparseMatrix::zeros(0, 0)
+    };
     for j in 0..nrhs {
         let bj = col(b, a.rows, j);
         let xj = col(&x, a.cols, j);
@@ -234,36 +240,50 @@ pub fn solve(
         if nb > 0.0 {
             info.residual = info.residual.max(norm2(&r) / nb);
         }
-        let atb = norm2(&at.mul_vec(&bj));
-        if atb > 0.0 {
-            info.normal_residual = info.normal_residual.max(norm2(&at.mul_vec(&r)) / atb);
+        if least_squares {
+            let atb = norm2(&at.mul_vec(&bj));
+            if atb > 0.0 {
+                info.normal_residual = info.normal_residual.max(norm2(&at.mul_vec(&r)) / atb);
+            }
         }
     }
     Ok((x, info))
 }
 
-/// The CSC arrays of `a` (= CSR of Aᵀ) as faer wants them.
+/// The CSC arrays of `a` as faer wants them (32-bit indices): A's own CSR arrays when A is
+/// symmetric (CSR of A = CSC of Aᵀ = CSC of A), else those of Aᵀ.
 struct Csc {
     rows: usize,
     cols: usize,
-    col_ptr: Vec<usize>,
-    row_idx: Vec<usize>,
+    col_ptr: Vec<u32>,
+    row_idx: Vec<u32>,
     val: Vec<f64>,
 }
 
 impl Csc {
-    fn new(a: &SparseMatrix) -> Self {
-        let t = a.transpose();
-        Self {
+    fn new(a: &SparseMatrix, symmetric: bool) -> Result<Self, FemError> {
+        if a.nnz() > u32::MAX as usize {
+            return Err(FemError::InvalidMatrix(
+                "more than 2^32 non-zeros: too large for the direct solvers".into(),
+            ));
+        }
+        let t;
+        let m = if symmetric {
+            a
+        } else {
+            t = a.transpose();
+            &t
+        };
+        Ok(Self {
             rows: a.rows,
             cols: a.cols,
-            col_ptr: t.indptr,
-            row_idx: t.indices.iter().map(|&i| i as usize).collect(),
-            val: t.data,
-        }
+            col_ptr: m.indptr.iter().map(|&p| p as u32).collect(),
+            row_idx: m.indices.clone(),
+            val: m.data.clone(),
+        })
     }
 
-    fn view(&self) -> SparseColMatRef<'_, usize, f64> {
+    fn view(&self) -> SparseColMatRef<'_, u32, f64> {
         SparseColMatRef::new(
             SymbolicSparseColMatRef::new_checked(
                 self.rows,
@@ -286,13 +306,14 @@ fn direct(
     info: &mut SolveInfo,
 ) -> Result<(), FemError> {
     let generic = |e: &dyn std::fmt::Debug| FemError::Solver(format!("{}: {e:?}", solver.name()));
-    if matches!(solver, Solver::Llt | Solver::Ldlt) && !a.is_symmetric() {
+    let symmetric = a.is_symmetric();
+    if matches!(solver, Solver::Llt | Solver::Ldlt) && !symmetric {
         return Err(FemError::NotPositiveDefinite(format!(
             ": {} needs a symmetric matrix and this one is not",
             solver.name()
         )));
     }
-    let csc = Csc::new(a);
+    let csc = Csc::new(a, symmetric)?;
     let m = csc.view();
     let mut rhs = Mat::<f64>::from_fn(a.rows, nrhs, |i, j| b[i * nrhs + j]);
     // Parallelism inside faer splits independent blocks only (no reductions across
