@@ -168,30 +168,33 @@ fn gather(el: &Elements, d: usize, local: &[f64]) -> SparseMatrix {
             let mut lens = Vec::with_capacity((hi - lo) * d);
             let mut cols = Vec::new();
             let mut vals = Vec::new();
-            let mut buf: Vec<(u32, f64)> = Vec::new();
+            // (neighbour node j, element e, local index of i, local index of j), sorted by
+            // (j, e, lj): runs of one j in element order — the order every sum follows.
+            let mut nb: Vec<(u32, u32, u8, u8)> = Vec::new();
             for i in lo..hi {
-                for a in 0..d {
-                    buf.clear();
-                    for &(e, li) in &pairs[start[i]..start[i + 1]] {
-                        let e = e as usize;
-                        let row = &local[e * kd * kd + (li as usize * d + a) * kd..][..kd];
-                        let nodes = el.element(e);
-                        for (lj, &j) in nodes.iter().enumerate() {
-                            for b in 0..d {
-                                buf.push((j * d as u32 + b as u32, row[lj * d + b]));
-                            }
-                        }
+                nb.clear();
+                for &(e, li) in &pairs[start[i]..start[i + 1]] {
+                    for (lj, &j) in el.element(e as usize).iter().enumerate() {
+                        nb.push((j, e, li, lj as u8));
                     }
-                    // Stable: equal columns keep element order.
-                    buf.sort_by_key(|&(c, _)| c);
+                }
+                nb.sort_unstable_by_key(|&(j, e, _, lj)| (j, e, lj));
+                for a in 0..d {
                     let before = cols.len();
-                    for &(c, v) in &buf {
-                        if cols.len() > before && *cols.last().unwrap() == c {
-                            *vals.last_mut().unwrap() += v;
-                        } else {
-                            cols.push(c);
-                            vals.push(v);
+                    let mut r = 0;
+                    while r < nb.len() {
+                        let j = nb[r].0;
+                        let end = r + nb[r..].iter().take_while(|t| t.0 == j).count();
+                        for b in 0..d {
+                            let mut sum = 0.0;
+                            for &(_, e, li, lj) in &nb[r..end] {
+                                let row = e as usize * kd * kd + (li as usize * d + a) * kd;
+                                sum += local[row + lj as usize * d + b];
+                            }
+                            cols.push(j * d as u32 + b as u32);
+                            vals.push(sum);
                         }
+                        r = end;
                     }
                     lens.push(cols.len() - before);
                 }
@@ -489,10 +492,11 @@ pub fn stiffness(el: &Elements, material: &Material) -> Result<SparseMatrix, Fem
     let normal = d;
     let local = locals(el, kd * kd, |e, out| {
         let (g, vol) = el.gradients(e)?;
-        let mut bm = vec![0.0; s * kd];
-        strain_block(&g, k, d, &mut bm);
+        // s ≤ 6 rows of k·d ≤ 12 columns: fixed arrays, no allocation per element.
+        let mut bm = [0.0; 72];
+        strain_block(&g, k, d, &mut bm[..s * kd]);
         // wcb = W C B (s × kd).
-        let mut wcb = vec![0.0; s * kd];
+        let mut wcb = [0.0; 72];
         for r in 0..s {
             let w = if r < normal { 1.0 } else { 2.0 };
             for q in 0..s {
