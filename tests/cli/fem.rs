@@ -212,6 +212,55 @@ fn outputs_do_not_depend_on_the_thread_count() {
             "{t}"
         );
     }
+    // Direct and iterative solves too.
+    let l = d.path().join("L.mtx");
+    let mm = d.path().join("M.mtx");
+    ok(&["assemble", "laplacian", s(&ball), "-o", s(&l)]);
+    ok(&["assemble", "gradient", s(&ball), "-o", s(&mm)]);
+    let a = d.path().join("A.mtx");
+    let lm = read_mtx(&l);
+    let shifted = lm
+        .add_scaled(1.0, &pymesh_fem::SparseMatrix::identity(lm.rows), 1e-3)
+        .unwrap();
+    let mut bytes = Vec::new();
+    mtx::write_sparse(&shifted, true, &mut bytes).unwrap();
+    std::fs::write(&a, bytes).unwrap();
+    let b = d.path().join("b.txt");
+    let rhs: String = (0..lm.rows)
+        .map(|i| format!("{}\n", (i as f64 * 0.37).sin()))
+        .collect();
+    std::fs::write(&b, rhs).unwrap();
+    for solver in ["LLT", "LDLT", "LU", "QR", "CG", "BiCGSTAB"] {
+        let x1 = d.path().join("x1.txt");
+        let x2 = d.path().join("x2.txt");
+        ok(&[
+            "-j",
+            "1",
+            "solve",
+            s(&a),
+            s(&b),
+            "-o",
+            s(&x1),
+            "--solver",
+            solver,
+        ]);
+        ok(&[
+            "-j",
+            "2",
+            "solve",
+            s(&a),
+            s(&b),
+            "-o",
+            s(&x2),
+            "--solver",
+            solver,
+        ]);
+        assert_eq!(
+            std::fs::read(&x1).unwrap(),
+            std::fs::read(&x2).unwrap(),
+            "{solver}"
+        );
+    }
     let g1 = d.path().join("g1.ply");
     let g2 = d.path().join("g2.ply");
     ok(&["-j", "1", "geodesic", s(&ball), "-o", s(&g1)]);

@@ -316,9 +316,10 @@ fn direct(
     let csc = Csc::new(a, symmetric)?;
     let m = csc.view();
     let mut rhs = Mat::<f64>::from_fn(a.rows, nrhs, |i, j| b[i * nrhs + j]);
-    // Parallelism inside faer splits independent blocks only (no reductions across
-    // threads), so the factors do not depend on the thread count.
-    let par = Par::rayon(rayon::current_num_threads());
+    // faer's parallel supernodal kernels block their updates by the thread count, which
+    // changes the rounding: factor sequentially so that X is the same for any `-j`.
+    let par = Par::Seq;
+    faer::set_global_parallelism(Par::Seq);
     match solver {
         Solver::Llt => {
             let llt = m.sp_cholesky(Side::Lower).map_err(|e| match e {
