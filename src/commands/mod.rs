@@ -5,6 +5,7 @@ mod boolean;
 mod check;
 mod cleanup;
 mod convert;
+mod fem;
 mod generate;
 mod generated;
 mod highlight;
@@ -59,6 +60,10 @@ pub fn run(cli: Cli) -> Result<Status> {
         Command::Distance(args) => query::distance(g, args),
         Command::Slice(args) => query::slice(g, args),
         Command::Diff(args) => query::diff(g, args),
+        Command::Assemble(args) => fem::assemble(g, args),
+        Command::Solve(args) => fem::solve(g, args),
+        Command::Geodesic(args) => fem::geodesic(g, args),
+        Command::Smooth(args) => fem::smooth(g, args),
         Command::Triangulate(args) => triangulate::run(g, args),
         Command::Tetrahedralize(args) => tetrahedralize::run(g, args),
         Command::Retriangulate(args) => triangulate::retriangulate(g, args),
