@@ -14,7 +14,7 @@ use robust::{Coord, Coord3D};
 /// others are decided in exact dyadic arithmetic instead (slower, and rare: a mesh
 /// in metres at 1e30 or 1e-31).
 #[inline]
-fn in_range(v: &[f64]) -> bool {
+pub fn in_range(v: &[f64]) -> bool {
     // Branch-free on the biased exponents (923 = 1023 − 100): this runs before
     // every predicate, so it must cost a few integer operations per coordinate.
     let bad = v.iter().fold(0u64, |acc, &x| {

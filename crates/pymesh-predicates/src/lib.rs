@@ -19,6 +19,6 @@ pub mod interval;
 pub mod ring;
 
 pub use dyadic::Dyadic;
-pub use explicit::{collinear3d, incircle, insphere, orient2d, orient3d};
+pub use explicit::{collinear3d, in_range, incircle, insphere, orient2d, orient3d};
 pub use implicit::{Construction, ImplicitPoint, Plane, PointRef};
 pub use interval::Interval;

@@ -26,24 +26,15 @@ pub const INF: u32 = u32::MAX;
 const DEAD: u32 = u32::MAX - 1;
 
 /// Why a point set has no tetrahedralization.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum DelaunayError {
     /// Fewer than four distinct points, or all of them on one line or plane.
+    #[error("no tetrahedralization: {0}")]
     Degenerate(&'static str),
     /// A coordinate is NaN or infinite (the point's index).
+    #[error("point {0} has a NaN or infinite coordinate")]
     NonFinite(usize),
 }
-
-impl std::fmt::Display for DelaunayError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            DelaunayError::Degenerate(w) => write!(f, "no tetrahedralization: {w}"),
-            DelaunayError::NonFinite(i) => write!(f, "point {i} has a NaN or infinite coordinate"),
-        }
-    }
-}
-
-impl std::error::Error for DelaunayError {}
 
 /// One tet: its vertices and, across each face, `4 · neighbour + face` (one half cache
 /// line, so a visit costs one miss).

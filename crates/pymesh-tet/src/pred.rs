@@ -13,15 +13,6 @@
 
 use robust::Coord3D;
 
-/// Whether the doubles `v` lie where Shewchuk's expansions are exact: nonzero magnitudes
-/// in `[2^-100, 2^101)` (see `pymesh_predicates::explicit`).
-pub fn fast_range(v: &[f64]) -> bool {
-    v.iter().all(|&x| {
-        let a = x.abs();
-        a == 0.0 || ((-100f64).exp2()..101f64.exp2()).contains(&a)
-    })
-}
-
 #[inline(always)]
 fn c3(p: [f64; 3]) -> Coord3D<f64> {
     Coord3D {
@@ -52,7 +43,8 @@ pub struct Kernel {
 
 impl Kernel {
     pub fn new(pts: Vec<[f64; 3]>) -> Self {
-        let fast = pts.iter().all(|p| fast_range(p));
+        // Shewchuk's expansions are exact in this range; else the dyadic fallback.
+        let fast = pts.iter().all(|p| pymesh_predicates::in_range(p));
         Kernel { pts, fast }
     }
 

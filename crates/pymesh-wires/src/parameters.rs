@@ -529,22 +529,7 @@ fn ids(j: Option<&Json>, what: &str) -> Result<Vec<u32>, WireError> {
 mod tests {
     use super::*;
 
-    fn cube() -> Network {
-        let mut v = Vec::new();
-        for i in 0..8 {
-            v.extend_from_slice(&[(i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64]);
-        }
-        let mut e = Vec::new();
-        for i in 0u32..8 {
-            for b in 0..3 {
-                let j = i | (1 << b);
-                if j != i {
-                    e.extend_from_slice(&[i, j]);
-                }
-            }
-        }
-        Network::new(3, v, e).unwrap()
-    }
+    use crate::symmetry::tests::cube;
 
     #[test]
     fn cube_and_square_dof_counts() {

@@ -187,9 +187,10 @@ pub fn add_orbit_attributes(n: &mut Network, o: &Orbits) {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
+    /// The unit cube's 8 corners and 12 edges (shared by the crate's tests).
     pub(crate) fn cube() -> Network {
         let mut v = Vec::new();
         for i in 0..8 {

@@ -3,6 +3,8 @@
 
 use pymesh_core::{Domain, Mesh};
 
+use super::{like, pick_vertices};
+
 /// What [`remove_nan`] did.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct RemoveNanInfo {
@@ -110,67 +112,39 @@ pub fn remove_nan(mesh: &Mesh) -> (Mesh, RemoveNanInfo, Vec<u32>) {
         return (out, info, (0..nv as u32).collect());
     }
     // Drop the faces and voxels that use a vertex still bad, then those vertices.
-    let keep_cell = |c: &[u32]| c.iter().all(|&v| good[v as usize]);
-    let nf = out.num_faces();
-    let keep_faces: Vec<usize> = (0..nf).filter(|&f| keep_cell(out.face(f))).collect();
-    let keep_voxels: Vec<usize> = (0..out.num_voxels())
-        .filter(|&c| keep_cell(out.voxel(c)))
-        .collect();
-    info.num_face_removed = nf - keep_faces.len();
+    let keep = |cells: &[u32], k: usize| -> Vec<u32> {
+        (0..(cells.len() / k) as u32)
+            .filter(|&c| {
+                let c = c as usize;
+                cells[c * k..(c + 1) * k].iter().all(|&v| good[v as usize])
+            })
+            .collect()
+    };
+    let keep_faces = keep(&out.faces, out.vertex_per_face);
+    let keep_voxels = keep(&out.voxels, out.vertex_per_voxel);
+    info.num_face_removed = out.num_faces() - keep_faces.len();
     let ori: Vec<u32> = (0..nv as u32).filter(|&v| good[v as usize]).collect();
     let mut new_index = vec![u32::MAX; nv];
     for (i, &v) in ori.iter().enumerate() {
         new_index[v as usize] = i as u32;
     }
-    let mut m = Mesh {
-        dim: d,
-        vertices: ori
-            .iter()
-            .flat_map(|&v| out.vertex(v as usize).to_vec())
-            .collect(),
-        faces: keep_faces
-            .iter()
-            .flat_map(|&f| {
-                out.face(f)
-                    .iter()
-                    .map(|&v| new_index[v as usize])
-                    .collect::<Vec<_>>()
-            })
-            .collect(),
-        vertex_per_face: out.vertex_per_face,
-        voxels: keep_voxels
-            .iter()
-            .flat_map(|&c| {
-                out.voxel(c)
-                    .iter()
-                    .map(|&v| new_index[v as usize])
-                    .collect::<Vec<_>>()
-            })
-            .collect(),
-        vertex_per_voxel: out.vertex_per_voxel,
-        attributes: Default::default(),
+    let remap = |cells: &[u32], k: usize, kept: &[u32]| -> Vec<u32> {
+        kept.iter()
+            .flat_map(|&c| cells[c as usize * k..(c as usize + 1) * k].iter())
+            .map(|&v| new_index[v as usize])
+            .collect()
     };
-    for (name, a) in &out.attributes {
-        let (rows, w) = (a.rows(), a.width);
-        let pick: Option<&[usize]> = match a.domain {
-            Domain::Face => Some(&keep_faces),
-            Domain::Voxel => Some(&keep_voxels),
-            _ => None,
-        };
-        let values: Vec<f64> = match (a.domain, pick) {
-            (Domain::Vertex, _) => ori
-                .iter()
-                .flat_map(|&v| a.values[v as usize * w..(v as usize + 1) * w].to_vec())
-                .collect(),
-            (_, Some(idx)) if rows == nf || rows == out.num_voxels() => idx
-                .iter()
-                .flat_map(|&i| a.values[i * w..(i + 1) * w].to_vec())
-                .collect(),
-            // Attributes of other domains do not follow a removal: dropped.
-            _ => continue,
-        };
-        let _ = m.set_attribute(name, a.domain, w, values);
-    }
+    let mut m = like(&out);
+    m.vertices = pick_vertices(&out, &ori);
+    m.faces = remap(&out.faces, out.vertex_per_face, &keep_faces);
+    m.voxels = remap(&out.voxels, out.vertex_per_voxel, &keep_voxels);
+    crate::carry::carry_all(
+        &out,
+        &mut m,
+        Some(&ori),
+        Some(&keep_faces),
+        Some(&keep_voxels),
+    );
     info.num_vertex_removed = remaining;
     (m, info, ori)
 }
