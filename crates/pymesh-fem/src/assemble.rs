@@ -129,91 +129,192 @@ pub fn assemble(
     }
 }
 
-/// For each node, the (element, local index) pairs of the elements using it, in element
-/// order: a CSR of `num_vertices + 1` offsets and the packed pairs.
-fn incidence(el: &Elements) -> (Vec<usize>, Vec<(u32, u8)>) {
-    let n = el.num_vertices();
-    let k = el.per();
-    let mut start = vec![0usize; n + 1];
-    for &v in el.nodes {
-        start[v as usize + 1] += 1;
-    }
-    for i in 0..n {
-        start[i + 1] += start[i];
-    }
-    let mut next = start.clone();
-    let mut pairs = vec![(0u32, 0u8); el.nodes.len()];
-    for (p, &v) in el.nodes.iter().enumerate() {
-        let slot = &mut next[v as usize];
-        pairs[*slot] = ((p / k) as u32, (p % k) as u8);
-        *slot += 1;
-    }
-    (start, pairs)
+/// For each node, the corners that use it, packed as `e << 2 | li` (no division when
+/// read), in element order: a CSR of `num_vertices + 1` offsets. `Elements::from_mesh`
+/// guarantees fewer than 2³⁰ elements.
+struct Incidence {
+    start: Vec<usize>,
+    uses: Vec<u32>,
 }
 
-/// Sums element matrices into the global matrix. `local` holds, per element, a
-/// (k·d)×(k·d) row-major block over the element's node-major unknowns. Each global row is
-/// gathered from the elements around its node (in element order), sorted by column and
-/// summed, so the sums are the same for any thread count.
-fn gather(el: &Elements, d: usize, local: &[f64]) -> SparseMatrix {
-    let n = el.num_vertices();
-    let k = el.per();
-    let kd = k * d;
-    let (start, pairs) = incidence(el);
-    const CHUNK: usize = 2048;
-    let chunks: Vec<(Vec<usize>, Vec<u32>, Vec<f64>)> = (0..n.div_ceil(CHUNK))
-        .into_par_iter()
-        .map(|c| {
-            let (lo, hi) = (c * CHUNK, ((c + 1) * CHUNK).min(n));
-            let mut lens = Vec::with_capacity((hi - lo) * d);
-            let mut cols = Vec::new();
-            let mut vals = Vec::new();
-            // (neighbour node j, element e, local index of i, local index of j), sorted by
-            // (j, e, lj): runs of one j in element order — the order every sum follows.
-            let mut nb: Vec<(u32, u32, u8, u8)> = Vec::new();
-            for i in lo..hi {
-                nb.clear();
-                for &(e, li) in &pairs[start[i]..start[i + 1]] {
-                    for (lj, &j) in el.element(e as usize).iter().enumerate() {
-                        nb.push((j, e, li, lj as u8));
+impl Incidence {
+    /// Built in parallel over node ranges: each range scans all corners and keeps its own,
+    /// so its slice of `uses` is filled in element order by one task (the same output for
+    /// any number of ranges).
+    fn new(el: &Elements) -> Self {
+        let n = el.num_vertices();
+        let k = el.per();
+        let ranges = rayon::current_num_threads().clamp(1, n.max(1));
+        let bound = |r: usize| r * n / ranges;
+        let counts: Vec<Vec<usize>> = (0..ranges)
+            .into_par_iter()
+            .map(|r| {
+                let (lo, hi) = (bound(r) as u32, bound(r + 1) as u32);
+                let mut c = vec![0usize; (hi - lo) as usize];
+                for &v in el.nodes {
+                    if v >= lo && v < hi {
+                        c[(v - lo) as usize] += 1;
                     }
                 }
-                nb.sort_unstable_by_key(|&(j, e, _, lj)| (j, e, lj));
-                for a in 0..d {
-                    let before = cols.len();
-                    let mut r = 0;
-                    while r < nb.len() {
-                        let j = nb[r].0;
-                        let end = r + nb[r..].iter().take_while(|t| t.0 == j).count();
-                        for b in 0..d {
-                            let mut sum = 0.0;
-                            for &(_, e, li, lj) in &nb[r..end] {
-                                let row = e as usize * kd * kd + (li as usize * d + a) * kd;
-                                sum += local[row + lj as usize * d + b];
-                            }
-                            cols.push(j * d as u32 + b as u32);
-                            vals.push(sum);
-                        }
-                        r = end;
+                c
+            })
+            .collect();
+        let mut start = Vec::with_capacity(n + 1);
+        start.push(0usize);
+        for &c in counts.iter().flatten() {
+            start.push(start.last().unwrap() + c);
+        }
+        let mut uses = vec![0u32; el.nodes.len()];
+        let mut pieces = Vec::with_capacity(ranges);
+        let mut rest = &mut uses[..];
+        for r in 0..ranges {
+            let (piece, tail) = rest.split_at_mut(start[bound(r + 1)] - start[bound(r)]);
+            pieces.push((r, piece));
+            rest = tail;
+        }
+        pieces.into_par_iter().for_each(|(r, piece)| {
+            let (lo, hi) = (bound(r), bound(r + 1));
+            let base = start[lo];
+            let mut next: Vec<usize> = start[lo..hi].iter().map(|&s| s - base).collect();
+            let (lo, hi) = (lo as u32, hi as u32);
+            for (e, nodes) in el.nodes.chunks_exact(k).enumerate() {
+                for (li, &v) in nodes.iter().enumerate() {
+                    if v >= lo && v < hi {
+                        let slot = &mut next[(v - lo) as usize];
+                        piece[*slot] = (e << 2 | li) as u32;
+                        *slot += 1;
                     }
-                    lens.push(cols.len() - before);
                 }
             }
-            (lens, cols, vals)
+        });
+        Self { start, uses }
+    }
+
+    /// The (element, local index) pairs of node `i`, in element order.
+    fn of(&self, i: usize) -> impl Iterator<Item = (usize, usize)> + '_ {
+        self.uses[self.start[i]..self.start[i + 1]]
+            .iter()
+            .map(|&u| ((u >> 2) as usize, (u & 3) as usize))
+    }
+}
+
+/// Sums element matrices into the global matrix. `row(e, li, out)` writes the d rows of
+/// element `e`'s matrix that belong to its local node `li`: `out[a·k·d + lj·d + b]` is the
+/// entry between unknowns (li, a) and (lj, b). Each global row block is gathered from the
+/// elements around its node: a first pass counts the distinct neighbours (so the CSR
+/// arrays are allocated once, at their final size), a second one sorts them and adds the
+/// element rows in element order (then `li`, `lj`), so the sums are the same for any
+/// thread count.
+fn gather<const D: usize, const K: usize>(
+    el: &Elements,
+    row: impl Fn(usize, usize, &mut [f64; 36]) + Sync,
+) -> SparseMatrix {
+    debug_assert_eq!(el.per(), K);
+    let (d, kd) = (D, K * D);
+    let n = el.num_vertices();
+    let inc = Incidence::new(el);
+    const CHUNK: usize = 2048;
+    let num_chunks = n.div_ceil(CHUNK);
+    let span = |c: usize| (c * CHUNK, ((c + 1) * CHUNK).min(n));
+    // The distinct nodes sharing an element with node i (i included), unsorted; `mark` is
+    // all NONE before and after.
+    let neighbours = |i: usize, mark: &mut [u32], u: &mut Vec<u32>| {
+        u.clear();
+        for (e, _) in inc.of(i) {
+            for &j in &el.nodes[e * K..e * K + K] {
+                if mark[j as usize] == NONE {
+                    mark[j as usize] = 0;
+                    u.push(j);
+                }
+            }
+        }
+    };
+    // Per chunk, each node's sorted distinct neighbours, back to back, and their counts.
+    let patterns: Vec<(Vec<u32>, Vec<u32>)> = (0..num_chunks)
+        .into_par_iter()
+        .map(|c| {
+            let (lo, hi) = span(c);
+            with_marks(n, |mark| {
+                let mut u = Vec::new();
+                let mut lens = Vec::with_capacity(hi - lo);
+                let mut all = Vec::new();
+                for i in lo..hi {
+                    neighbours(i, mark, &mut u);
+                    for &j in &u {
+                        mark[j as usize] = NONE;
+                    }
+                    u.sort_unstable();
+                    lens.push(u.len() as u32);
+                    all.extend_from_slice(&u);
+                }
+                (lens, all)
+            })
         })
         .collect();
-    let total: usize = chunks.iter().map(|c| c.1.len()).sum();
     let mut indptr = Vec::with_capacity(n * d + 1);
-    indptr.push(0);
-    let mut indices = Vec::with_capacity(total);
-    let mut data = Vec::with_capacity(total);
-    for (lens, cols, vals) in chunks {
-        for l in lens {
-            indptr.push(indptr.last().unwrap() + l);
+    indptr.push(0usize);
+    for &m in patterns.iter().flat_map(|p| &p.0) {
+        for _ in 0..d {
+            indptr.push(indptr.last().unwrap() + m as usize * d);
         }
-        indices.extend_from_slice(&cols);
-        data.extend_from_slice(&vals);
     }
+    let nnz = indptr[n * d];
+    let mut indices = vec![0u32; nnz];
+    let mut data = vec![0.0f64; nnz];
+    // Each chunk owns the contiguous entries of its rows.
+    let mut pieces = Vec::with_capacity(num_chunks);
+    let (mut ri, mut rd) = (&mut indices[..], &mut data[..]);
+    for (c, pattern) in patterns.iter().enumerate() {
+        let (lo, hi) = span(c);
+        let len = indptr[hi * d] - indptr[lo * d];
+        let (ci, rest_i) = ri.split_at_mut(len);
+        let (cd, rest_d) = rd.split_at_mut(len);
+        pieces.push((c, pattern, ci, cd));
+        (ri, rd) = (rest_i, rest_d);
+    }
+    pieces
+        .into_par_iter()
+        .for_each(|(c, (lens, all), cols, vals)| {
+            let (lo, hi) = span(c);
+            with_marks(n, |mark| {
+                // d ≤ 3 rows of k·d ≤ 12 entries.
+                let mut buf = [0.0; 36];
+                let (mut at, mut from) = (0, 0);
+                for (i, &len) in (lo..hi).zip(lens) {
+                    let u = &all[from..from + len as usize];
+                    from += u.len();
+                    for (s, &j) in u.iter().enumerate() {
+                        mark[j as usize] = s as u32;
+                    }
+                    let m = u.len() * d;
+                    for a in 0..d {
+                        let row = &mut cols[at + a * m..at + (a + 1) * m];
+                        for (s, &j) in u.iter().enumerate() {
+                            for b in 0..d {
+                                row[s * d + b] = j * d as u32 + b as u32;
+                            }
+                        }
+                    }
+                    let rows = &mut vals[at..at + d * m];
+                    for (e, li) in inc.of(i) {
+                        row(e, li, &mut buf);
+                        let nodes: &[u32; K] = el.nodes[e * K..e * K + K].try_into().unwrap();
+                        for (lj, &j) in nodes.iter().enumerate() {
+                            let s = mark[j as usize] as usize;
+                            for a in 0..d {
+                                for b in 0..d {
+                                    rows[a * m + s * d + b] += buf[a * kd + lj * d + b];
+                                }
+                            }
+                        }
+                    }
+                    for &j in u {
+                        mark[j as usize] = NONE;
+                    }
+                    at += d * m;
+                }
+            })
+        });
     SparseMatrix {
         rows: n * d,
         cols: n * d,
@@ -221,6 +322,26 @@ fn gather(el: &Elements, d: usize, local: &[f64]) -> SparseMatrix {
         indices,
         data,
     }
+}
+
+/// "Not seen" in the per-thread node marks of [`gather`].
+const NONE: u32 = u32::MAX;
+
+thread_local! {
+    /// One node mark per vertex and worker thread, all [`NONE`] between uses: reused so a
+    /// chunk costs no n-sized allocation.
+    static MARKS: std::cell::RefCell<Vec<u32>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Runs `f` on this thread's marks for `n` nodes (all [`NONE`]; `f` must leave them so).
+fn with_marks<R>(n: usize, f: impl FnOnce(&mut [u32]) -> R) -> R {
+    MARKS.with(|m| {
+        let mut m = m.borrow_mut();
+        if m.len() < n {
+            m.resize(n, NONE);
+        }
+        f(&mut m[..n])
+    })
 }
 
 /// Per-element local matrices computed in parallel (`f` fills one block of `len` values).
@@ -237,12 +358,17 @@ fn locals(
     Ok(out)
 }
 
-/// The cotangent weights of element `e`'s node pairs: for a triangle ½·cot of the angle
-/// opposite each pair; for a tet the FEM weight −V·∇φ_i·∇φ_j (= l_ij·cot θ_ij / 6 with θ
-/// the dihedral angle at the opposite edge). Row-major k×k, diagonal = −Σ of the row, so
-/// the block is libigl's cotmatrix block (negative semidefinite, rows sum to 0).
-fn cot_block(el: &Elements, e: usize, out: &mut [f64]) -> Result<(), FemError> {
-    let k = el.per();
+/// Slot of the node pair {i, j} (i ≠ j) among an element's k(k−1)/2 pairs, in the order
+/// (0,1), (0,2), (0,3), (1,2), (1,3), (2,3) (triangles: the first two, then (1,2)).
+fn pair_slot(k: usize, i: usize, j: usize) -> usize {
+    let (i, j) = (i.min(j), i.max(j));
+    i * (2 * k - i - 1) / 2 + (j - i - 1)
+}
+
+/// The cotangent weights of element `e`'s node pairs, one per [`pair_slot`]: for a triangle
+/// ½·cot of the angle opposite each pair; for a tet the FEM weight −V·∇φ_i·∇φ_j
+/// (= l_ij·cot θ_ij / 6 with θ the dihedral angle at the opposite edge).
+fn cot_weights(el: &Elements, e: usize, out: &mut [f64]) -> Result<(), FemError> {
     match el.kind {
         ElementKind::Triangle => {
             let n = el.element(e);
@@ -254,27 +380,48 @@ fn cot_block(el: &Elements, e: usize, out: &mut [f64]) -> Result<(), FemError> {
             for c in 0..3 {
                 let (i, j) = ((c + 1) % 3, (c + 2) % 3);
                 // cot of the angle at c = (u·v)/|u×v|, u, v the edges from c.
-                let w = 0.5 * dot(sub(p[i], p[c]), sub(p[j], p[c])) / a2;
-                out[i * 3 + j] = w;
-                out[j * 3 + i] = w;
+                out[pair_slot(3, i, j)] = 0.5 * dot(sub(p[i], p[c]), sub(p[j], p[c])) / a2;
             }
         }
         ElementKind::Tetrahedron => {
             let (g, vol) = el.gradients(e)?;
             for i in 0..4 {
                 for j in i + 1..4 {
-                    let w = -vol * dot(g[i], g[j]);
-                    out[i * 4 + j] = w;
-                    out[j * 4 + i] = w;
+                    out[pair_slot(4, i, j)] = -vol * dot(g[i], g[j]);
                 }
             }
         }
     }
-    for i in 0..k {
-        let s: f64 = (0..k).filter(|&j| j != i).map(|j| out[i * k + j]).sum();
-        out[i * k + i] = -s;
-    }
     Ok(())
+}
+
+/// Row `li` of an element's libigl cotmatrix block from its [`cot_weights`] `w`, times
+/// `scale`: the weights off the diagonal, −Σ of the row's weights on it (negative
+/// semidefinite, rows sum to 0). Only the weights are stored: 3 or 6 values per element,
+/// not 9 or 16.
+fn cot_row<const K: usize>(w: &[f64], li: usize, scale: f64, out: &mut [f64; 36]) {
+    let mut s = 0.0;
+    for lj in (0..K).filter(|&lj| lj != li) {
+        let x = w[pair_slot(K, li, lj)];
+        s += x;
+        out[lj] = x * scale;
+    }
+    out[li] = -s * scale;
+}
+
+/// The cotangent matrix times `scale` (1: libigl's cotmatrix; −ρ: PyMesh's laplacian).
+fn scaled_cotmatrix(el: &Elements, scale: f64) -> Result<SparseMatrix, FemError> {
+    fn with<const K: usize>(el: &Elements, scale: f64) -> Result<SparseMatrix, FemError> {
+        let np = K * (K - 1) / 2;
+        let w = locals(el, np, |e, b| cot_weights(el, e, b))?;
+        Ok(gather::<1, K>(el, |e, li, out| {
+            cot_row::<K>(&w[e * np..(e + 1) * np], li, scale, out);
+        }))
+    }
+    match el.kind {
+        ElementKind::Triangle => with::<3>(el, scale),
+        ElementKind::Tetrahedron => with::<4>(el, scale),
+    }
 }
 
 /// libigl's `cotmatrix`: n×n, off-diagonal ½(cot α + cot β) per edge (triangles) or the
@@ -283,9 +430,7 @@ fn cot_block(el: &Elements, e: usize, out: &mut [f64]) -> Result<(), FemError> {
 /// # Errors
 /// [`FemError::DegenerateElement`] for a zero-area triangle or zero-volume tet.
 pub fn cotmatrix(el: &Elements) -> Result<SparseMatrix, FemError> {
-    let k = el.per();
-    let local = locals(el, k * k, |e, b| cot_block(el, e, b))?;
-    Ok(gather(el, 1, &local))
+    scaled_cotmatrix(el, 1.0)
 }
 
 /// PyMesh's `laplacian`: ∫ ∇φ_j·∇φ_k · ρ, n×n, positive semidefinite (= −ρ·cotmatrix).
@@ -293,15 +438,7 @@ pub fn cotmatrix(el: &Elements) -> Result<SparseMatrix, FemError> {
 /// # Errors
 /// As [`cotmatrix`].
 pub fn laplacian(el: &Elements, density: f64) -> Result<SparseMatrix, FemError> {
-    let k = el.per();
-    let local = locals(el, k * k, |e, b| {
-        cot_block(el, e, b)?;
-        for v in b.iter_mut() {
-            *v *= -density;
-        }
-        Ok(())
-    })?;
-    Ok(gather(el, 1, &local))
+    scaled_cotmatrix(el, -density)
 }
 
 /// PyMesh's `mass`: consistent mass ∫ φ_j φ_k · ρ — triangle area·(1/6 diagonal, 1/12
@@ -310,21 +447,25 @@ pub fn laplacian(el: &Elements, density: f64) -> Result<SparseMatrix, FemError> 
 /// # Errors
 /// None today (zero-measure elements contribute zeros); kept fallible like the others.
 pub fn mass(el: &Elements, density: f64) -> Result<SparseMatrix, FemError> {
-    let k = el.per();
     let (dg, off) = match el.kind {
         ElementKind::Triangle => (1.0 / 6.0, 1.0 / 12.0),
         ElementKind::Tetrahedron => (1.0 / 10.0, 1.0 / 20.0),
     };
-    let local = locals(el, k * k, |e, b| {
-        let m = el.measure(e) * density;
-        for i in 0..k {
-            for j in 0..k {
-                b[i * k + j] = m * if i == j { dg } else { off };
-            }
-        }
+    let measure = locals(el, 1, |e, b| {
+        b[0] = el.measure(e) * density;
         Ok(())
     })?;
-    Ok(gather(el, 1, &local))
+    fn with<const K: usize>(el: &Elements, measure: &[f64], dg: f64, off: f64) -> SparseMatrix {
+        gather::<1, K>(el, |e, li, out| {
+            for (lj, o) in out.iter_mut().take(K).enumerate() {
+                *o = measure[e] * if li == lj { dg } else { off };
+            }
+        })
+    }
+    Ok(match el.kind {
+        ElementKind::Triangle => with::<3>(el, &measure, dg, off),
+        ElementKind::Tetrahedron => with::<4>(el, &measure, dg, off),
+    })
 }
 
 /// Sums per-element node values (`per` values per element) into each node, in element
@@ -332,16 +473,11 @@ pub fn mass(el: &Elements, density: f64) -> Result<SparseMatrix, FemError> {
 fn node_sums(el: &Elements, per_node: &[f64]) -> SparseMatrix {
     let n = el.num_vertices();
     let k = el.per();
-    let (start, pairs) = incidence(el);
+    let inc = Incidence::new(el);
     let d: Vec<f64> = (0..n)
         .into_par_iter()
         .with_min_len(4096)
-        .map(|i| {
-            pairs[start[i]..start[i + 1]]
-                .iter()
-                .map(|&(e, li)| per_node[e as usize * k + li as usize])
-                .sum()
-        })
+        .map(|i| inc.of(i).map(|(e, li)| per_node[e * k + li]).sum())
         .collect();
     SparseMatrix::diagonal(&d)
 }
@@ -408,14 +544,14 @@ pub fn voronoi_mass(el: &Elements) -> Result<SparseMatrix, FemError> {
 /// (nodes sharing an element edge); an isolated node's row is just −1.
 pub fn graph_laplacian(el: &Elements) -> SparseMatrix {
     let n = el.num_vertices();
-    let (start, pairs) = incidence(el);
+    let inc = Incidence::new(el);
     let rows: Vec<Vec<u32>> = (0..n)
         .into_par_iter()
         .with_min_len(1024)
         .map(|i| {
-            let mut nb: Vec<u32> = pairs[start[i]..start[i + 1]]
-                .iter()
-                .flat_map(|&(e, _)| el.element(e as usize).iter().copied())
+            let mut nb: Vec<u32> = inc
+                .of(i)
+                .flat_map(|(e, _)| el.element(e).iter().copied())
                 .filter(|&j| j as usize != i)
                 .collect();
             nb.push(i as u32);
@@ -481,47 +617,55 @@ fn strain_block(g: &[[f64; 3]; 4], k: usize, d: usize, out: &mut [f64]) {
 /// (shear slots count twice in σ:ε). (nd)×(nd), symmetric PSD with the rigid motions in its
 /// null space. Plane stress in 2D.
 ///
+/// For the isotropic C that product has the closed form used here, block (i, j) entry
+/// (a, b) = ρ|e|·(λ ∂_a φ_i ∂_b φ_j + μ ∂_b φ_i ∂_a φ_j + μ δ_ab ∇φ_i·∇φ_j), so only the
+/// gradients are kept per element (13 values, not the 144 of a 12×12 block).
+///
 /// # Errors
 /// [`FemError::Unsupported`] on a surface in 3D; [`FemError::DegenerateElement`].
 pub fn stiffness(el: &Elements, material: &Material) -> Result<SparseMatrix, FemError> {
     check_solid(el, "stiffness")?;
     let (k, d) = (el.per(), el.dim);
-    let s = voigt_size(d);
-    let kd = k * d;
-    let c = material.tensor_voigt(d);
-    let normal = d;
-    let local = locals(el, kd * kd, |e, out| {
+    let (lambda, mu) = material.lame(d);
+    // Per element: the k gradients (3 values each), then ρ·|e|.
+    let per = 3 * k + 1;
+    let grads = locals(el, per, |e, out| {
         let (g, vol) = el.gradients(e)?;
-        // s ≤ 6 rows of k·d ≤ 12 columns: fixed arrays, no allocation per element.
-        let mut bm = [0.0; 72];
-        strain_block(&g, k, d, &mut bm[..s * kd]);
-        // wcb = W C B (s × kd).
-        let mut wcb = [0.0; 72];
-        for r in 0..s {
-            let w = if r < normal { 1.0 } else { 2.0 };
-            for q in 0..s {
-                let crq = c[r * s + q] * w;
-                if crq != 0.0 {
-                    for x in 0..kd {
-                        wcb[r * kd + x] += crq * bm[q * kd + x];
+        for (i, gi) in g.iter().take(k).enumerate() {
+            out[3 * i..3 * i + 3].copy_from_slice(gi);
+        }
+        out[3 * k] = vol * material.density;
+        Ok(())
+    })?;
+    fn with<const D: usize, const K: usize>(
+        el: &Elements,
+        grads: &[f64],
+        lambda: f64,
+        mu: f64,
+    ) -> SparseMatrix {
+        let (per, kd) = (3 * K + 1, K * D);
+        gather::<D, K>(el, |e, li, out| {
+            let g = &grads[e * per..(e + 1) * per];
+            let (gi, f) = (&g[3 * li..3 * li + 3], g[3 * K]);
+            for lj in 0..K {
+                let gj = &g[3 * lj..3 * lj + 3];
+                let gg: f64 = (0..D).map(|x| gi[x] * gj[x]).sum();
+                for a in 0..D {
+                    for b in 0..D {
+                        let diag = if a == b { gg } else { 0.0 };
+                        // Products paired so block (j, i) is bitwise the transpose of (i, j).
+                        out[a * kd + lj * D + b] =
+                            f * (lambda * (gi[a] * gj[b]) + mu * (gi[b] * gj[a] + diag));
                     }
                 }
             }
-        }
-        let f = vol * material.density;
-        for x in 0..kd {
-            for y in x..kd {
-                let v: f64 = (0..s)
-                    .map(|r| bm[r * kd + x] * wcb[r * kd + y])
-                    .sum::<f64>()
-                    * f;
-                out[x * kd + y] = v;
-                out[y * kd + x] = v;
-            }
-        }
-        Ok(())
-    })?;
-    Ok(gather(el, d, &local))
+        })
+    }
+    Ok(if d == 2 {
+        with::<2, 3>(el, &grads, lambda, mu)
+    } else {
+        with::<3, 4>(el, &grads, lambda, mu)
+    })
 }
 
 /// PyMesh's `displacement_strain`: (m·s)×(n·d), row e·s + v gives the Voigt slot v of the
@@ -691,4 +835,51 @@ fn drop_zeros(m: &mut SparseMatrix) {
     m.indices.truncate(w);
     m.data.truncate(w);
     m.indptr = indptr;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pair_slots_enumerate_the_pairs() {
+        for k in [3, 4] {
+            let mut seen = Vec::new();
+            for i in 0..k {
+                for j in i + 1..k {
+                    assert_eq!(pair_slot(k, i, j), pair_slot(k, j, i));
+                    seen.push(pair_slot(k, i, j));
+                }
+            }
+            assert_eq!(seen, (0..k * (k - 1) / 2).collect::<Vec<_>>());
+        }
+    }
+
+    /// The incidence lists every use of a node in corner order, for any number of
+    /// ranges (thread counts), including unused nodes and repeated corners.
+    #[test]
+    fn incidence_matches_the_definition() {
+        let vertices = vec![0.0; 3 * 50];
+        let nodes: Vec<u32> = (0..4 * 97u32).map(|p| (p * 37 + p / 5) % 47).collect();
+        let el = Elements {
+            dim: 3,
+            vertices: &vertices,
+            nodes: &nodes,
+            kind: ElementKind::Tetrahedron,
+        };
+        for threads in 1..=3 {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let inc = pool.install(|| Incidence::new(&el));
+            for i in 0..50 {
+                let want: Vec<(usize, usize)> = (0..nodes.len())
+                    .filter(|&p| nodes[p] as usize == i)
+                    .map(|p| (p / 4, p % 4))
+                    .collect();
+                assert_eq!(inc.of(i).collect::<Vec<_>>(), want, "node {i}");
+            }
+        }
+    }
 }

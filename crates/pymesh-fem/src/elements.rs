@@ -70,6 +70,13 @@ impl<'a> Elements<'a> {
             nodes,
             kind,
         };
+        if e.num_elements() >= 1 << 30 {
+            // The node→element incidence packs (element, corner) into a u32.
+            return Err(FemError::Unsupported(format!(
+                "{} elements: fewer than 2^30 are supported",
+                e.num_elements()
+            )));
+        }
         let nv = e.num_vertices();
         if let Some(&bad) = nodes.iter().find(|&&i| i as usize >= nv) {
             return Err(FemError::InvalidMesh(format!(

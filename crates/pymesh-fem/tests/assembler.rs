@@ -344,9 +344,50 @@ fn graph_laplacian_rows() {
     assert!(g.row(0).count() >= 3);
 }
 
+/// The stiffness by its textbook definition: K_e = ρ|e|·Bᵀ W C B per tet with B the
+/// tensor-strain operator, C the Voigt tensor, W doubling the shear slots; every entry of
+/// every element block as a triplet.
+fn stiffness_from_triplets(el: &Elements, mat: &Material) -> SparseMatrix {
+    let c = mat.tensor_voigt(3);
+    let pairs = [(0, 0), (1, 1), (2, 2), (1, 2), (0, 2), (0, 1)];
+    let (mut ri, mut ci, mut vals) = (Vec::new(), Vec::new(), Vec::new());
+    for e in 0..el.num_elements() {
+        let (g, vol) = el.gradients(e).unwrap();
+        let mut b = [[0.0; 12]; 6];
+        for (v, &(x, y)) in pairs.iter().enumerate() {
+            for j in 0..4 {
+                if x == y {
+                    b[v][j * 3 + x] = g[j][x];
+                } else {
+                    b[v][j * 3 + x] = 0.5 * g[j][y];
+                    b[v][j * 3 + y] = 0.5 * g[j][x];
+                }
+            }
+        }
+        let nodes = el.element(e);
+        for p in 0..12 {
+            for q in 0..12 {
+                let mut v = 0.0;
+                for r in 0..6 {
+                    let w = if r < 3 { 1.0 } else { 2.0 };
+                    for t in 0..6 {
+                        v += b[r][p] * w * c[r * 6 + t] * b[t][q];
+                    }
+                }
+                ri.push(nodes[p / 3] * 3 + (p % 3) as u32);
+                ci.push(nodes[q / 3] * 3 + (q % 3) as u32);
+                vals.push(v * vol * mat.density);
+            }
+        }
+    }
+    let n = el.num_vertices() * 3;
+    SparseMatrix::from_triplets(n, n, &ri, &ci, &vals).unwrap()
+}
+
 #[test]
 fn assembly_is_independent_of_the_thread_count() {
-    let m = grid3d(6);
+    // 15³ nodes: more than one 2048-node chunk of the gather.
+    let m = grid3d(14);
     let el = Elements::from_mesh(&m).unwrap();
     let run = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new()
@@ -363,6 +404,18 @@ fn assembly_is_independent_of_the_thread_count() {
     };
     let one = run(1);
     let three = run(3);
+    // Against plain triplet sums of every element block (their own summation order).
+    let stiff = &one[MatrixType::ALL
+        .iter()
+        .position(|&t| t == MatrixType::Stiffness)
+        .unwrap()];
+    let reference = stiffness_from_triplets(&el, &STEEL);
+    assert_eq!(stiff.indptr, reference.indptr);
+    assert_eq!(stiff.indices, reference.indices);
+    let scale = max_abs(&reference.data);
+    for (x, y) in stiff.data.iter().zip(&reference.data) {
+        assert!((x - y).abs() <= 1e-13 * scale, "{x} vs {y}");
+    }
     for (a, b) in one.iter().zip(&three) {
         assert_eq!(a.indptr, b.indptr);
         assert_eq!(a.indices, b.indices);
