@@ -384,10 +384,28 @@ fn cot_weights(el: &Elements, e: usize, out: &mut [f64]) -> Result<(), FemError>
             }
         }
         ElementKind::Tetrahedron => {
-            let (g, vol) = el.gradients(e)?;
+            // ∇φ_i = c_i / det with c_1..3 = b×c, c×a, a×b, c_0 = −Σ, and V = |det|/6, so
+            // −V ∇φ_i·∇φ_j = −(c_i·c_j) / (6|det|): one division per tet.
+            let n = el.element(e);
+            let p0 = el.point(n[0]);
+            let (a, b, c) = (
+                sub(el.point(n[1]), p0),
+                sub(el.point(n[2]), p0),
+                sub(el.point(n[3]), p0),
+            );
+            let mut g = [[0.0; 3]; 4];
+            g[1] = cross(b, c);
+            g[2] = cross(c, a);
+            g[3] = cross(a, b);
+            let det = dot(a, g[1]);
+            if det == 0.0 || !det.is_finite() {
+                return Err(FemError::DegenerateElement(e));
+            }
+            g[0] = std::array::from_fn(|x| -(g[1][x] + g[2][x] + g[3][x]));
+            let f = -1.0 / (6.0 * det.abs());
             for i in 0..4 {
                 for j in i + 1..4 {
-                    out[pair_slot(4, i, j)] = -vol * dot(g[i], g[j]);
+                    out[pair_slot(4, i, j)] = f * dot(g[i], g[j]);
                 }
             }
         }
