@@ -1223,6 +1223,7 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
         'pymesh;retriangulate' {
             [CompletionResult]::new('-a', '-a', [CompletionResultType]::ParameterName, 'Largest triangle area')
             [CompletionResult]::new('--max-area', '--max-area', [CompletionResultType]::ParameterName, 'Largest triangle area')
+            [CompletionResult]::new('--tolerance', '--tolerance', [CompletionResultType]::ParameterName, 'The sizing tolerance: target edge lengths lie in [0.1·TOL, TOL] (default: the bounding-box diagonal / 20)')
             [CompletionResult]::new('--min-angle', '--min-angle', [CompletionResultType]::ParameterName, 'Lower bound on triangle angles, degrees (0: no quality refinement)')
             [CompletionResult]::new('--input-format', '--input-format', [CompletionResultType]::ParameterName, 'Input format (default: from the extension; for stdin, sniffed from the content)')
             [CompletionResult]::new('-o', '-o', [CompletionResultType]::ParameterName, 'Output file, `-` for stdout. Written atomically')
@@ -1234,6 +1235,7 @@ Register-ArgumentCompleter -Native -CommandName 'pymesh' -ScriptBlock {
             [CompletionResult]::new('--report', '--report', [CompletionResultType]::ParameterName, 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)')
             [CompletionResult]::new('-j', '-j', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
             [CompletionResult]::new('--threads', '--threads', [CompletionResultType]::ParameterName, 'Worker threads (default: all cores). Output is identical for any value')
+            [CompletionResult]::new('--boundary-sizing', '--boundary-sizing', [CompletionResultType]::ParameterName, 'Grade the triangles by their distance to the boundary (refine_triangulation.py)')
             [CompletionResult]::new('--no-split-boundary', '--no-split-boundary', [CompletionResultType]::ParameterName, 'Never split the boundary''s segments')
             [CompletionResult]::new('--no-steiner-points', '--no-steiner-points', [CompletionResultType]::ParameterName, 'Add no Steiner points (only the mesh''s own vertices are used)')
             [CompletionResult]::new('--ascii', '--ascii', [CompletionResultType]::ParameterName, 'Write the text encoding of a format that has a binary one (PLY, STL)')

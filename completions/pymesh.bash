@@ -3701,7 +3701,7 @@ _pymesh() {
             return 0
             ;;
         pymesh__subcmd__retriangulate)
-            opts="-a -o -f -q -v -j -h -V --max-area --min-angle --no-split-boundary --no-steiner-points --input-format --output --format --ascii --float --quantization --msh-version --report --pretty --timings --quiet --verbose --threads --help --version"
+            opts="-a -o -f -q -v -j -h -V --max-area --boundary-sizing --tolerance --min-angle --no-split-boundary --no-steiner-points --input-format --output --format --ascii --float --quantization --msh-version --report --pretty --timings --quiet --verbose --threads --help --version"
             if [[ ${cur} == -* || ${COMP_CWORD} -eq 2 ]] ; then
                 COMPREPLY=( $(compgen -W "${opts}" -- "${cur}") )
                 return 0
@@ -3712,6 +3712,10 @@ _pymesh() {
                     return 0
                     ;;
                 -a)
+                    COMPREPLY=($(compgen -f "${cur}"))
+                    return 0
+                    ;;
+                --tolerance)
                     COMPREPLY=($(compgen -f "${cur}"))
                     return 0
                     ;;

@@ -1171,6 +1171,7 @@ set edit:completion:arg-completer[pymesh] = {|@words|
         &'pymesh;retriangulate'= {
             cand -a 'Largest triangle area'
             cand --max-area 'Largest triangle area'
+            cand --tolerance 'The sizing tolerance: target edge lengths lie in [0.1·TOL, TOL] (default: the bounding-box diagonal / 20)'
             cand --min-angle 'Lower bound on triangle angles, degrees (0: no quality refinement)'
             cand --input-format 'Input format (default: from the extension; for stdin, sniffed from the content)'
             cand -o 'Output file, `-` for stdout. Written atomically'
@@ -1182,6 +1183,7 @@ set edit:completion:arg-completer[pymesh] = {|@words|
             cand --report 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)'
             cand -j 'Worker threads (default: all cores). Output is identical for any value'
             cand --threads 'Worker threads (default: all cores). Output is identical for any value'
+            cand --boundary-sizing 'Grade the triangles by their distance to the boundary (refine_triangulation.py)'
             cand --no-split-boundary 'Never split the boundary''s segments'
             cand --no-steiner-points 'Add no Steiner points (only the mesh''s own vertices are used)'
             cand --ascii 'Write the text encoding of a format that has a binary one (PLY, STL)'

@@ -868,6 +868,7 @@ complete -c pymesh -n "__fish_pymesh_using_subcommand triangulate" -s v -l verbo
 complete -c pymesh -n "__fish_pymesh_using_subcommand triangulate" -s h -l help -d 'Print help'
 complete -c pymesh -n "__fish_pymesh_using_subcommand triangulate" -s V -l version -d 'Print version'
 complete -c pymesh -n "__fish_pymesh_using_subcommand retriangulate" -s a -l max-area -d 'Largest triangle area' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand retriangulate" -l tolerance -d 'The sizing tolerance: target edge lengths lie in [0.1·TOL, TOL] (default: the bounding-box diagonal / 20)' -r
 complete -c pymesh -n "__fish_pymesh_using_subcommand retriangulate" -l min-angle -d 'Lower bound on triangle angles, degrees (0: no quality refinement)' -r
 complete -c pymesh -n "__fish_pymesh_using_subcommand retriangulate" -l input-format -d 'Input format (default: from the extension; for stdin, sniffed from the content)' -r
 complete -c pymesh -n "__fish_pymesh_using_subcommand retriangulate" -s o -l output -d 'Output file, `-` for stdout. Written atomically' -r -F
@@ -877,6 +878,7 @@ complete -c pymesh -n "__fish_pymesh_using_subcommand retriangulate" -l msh-vers
 4.1\t''"
 complete -c pymesh -n "__fish_pymesh_using_subcommand retriangulate" -l report -d 'Write the JSON report of the command to PATH (`-` = stdout, when the mesh goes to a file)' -r -F
 complete -c pymesh -n "__fish_pymesh_using_subcommand retriangulate" -s j -l threads -d 'Worker threads (default: all cores). Output is identical for any value' -r
+complete -c pymesh -n "__fish_pymesh_using_subcommand retriangulate" -l boundary-sizing -d 'Grade the triangles by their distance to the boundary (refine_triangulation.py)'
 complete -c pymesh -n "__fish_pymesh_using_subcommand retriangulate" -l no-split-boundary -d 'Never split the boundary\'s segments'
 complete -c pymesh -n "__fish_pymesh_using_subcommand retriangulate" -l no-steiner-points -d 'Add no Steiner points (only the mesh\'s own vertices are used)'
 complete -c pymesh -n "__fish_pymesh_using_subcommand retriangulate" -l ascii -d 'Write the text encoding of a format that has a binary one (PLY, STL)'

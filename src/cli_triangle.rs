@@ -101,11 +101,21 @@ Retriangulates a planar mesh (PyMesh's retriangulate.py): the mesh's triangles (
 or a 3D mesh whose vertices lie exactly in one plane, returned in that plane) are refined
 until none is larger than --max-area, with triangulate's exact kernel; the boundary is
 kept (split only where --no-split-boundary allows), the area covered does not change.
-Report as triangulate's.
+
+--boundary-sizing is PyMesh's refine_triangulation.py: small triangles at the boundary,
+growing away from it. The target edge length at distance d from the boundary is
+clamp(d/tol, 0.1, 1)·tol (tol = --tolerance, default the bounding-box diagonal / 20), and
+each triangle is refined until its area is at most that of the equilateral triangle of
+the target edge at its centroid. With --max-area too, both bounds hold.
+
+Report as triangulate's, plus `sizing` (tolerance, num_boundary_edges, num_oversized:
+triangles left above their bound, 0 unless the Steiner budget ran out).
 
 Examples:
   pymesh retriangulate plate.ply -o fine.ply --max-area 0.01
-  pymesh retriangulate face.obj -o fine.obj -a 0.5 --no-split-boundary --no-steiner-points";
+  pymesh retriangulate face.obj -o fine.obj -a 0.5 --no-split-boundary --no-steiner-points
+  pymesh retriangulate plate.ply -o graded.ply --boundary-sizing
+  pymesh retriangulate plate.ply -o graded.ply --boundary-sizing --tolerance 0.05";
 
 /// Options of `retriangulate`.
 #[derive(Debug, Args)]
@@ -114,8 +124,20 @@ pub struct RetriangulateArgs {
     #[arg(value_name = "MESH")]
     pub input: PathBuf,
     /// Largest triangle area.
-    #[arg(long, short = 'a', value_name = "AREA")]
-    pub max_area: f64,
+    #[arg(
+        long,
+        short = 'a',
+        value_name = "AREA",
+        required_unless_present = "boundary_sizing"
+    )]
+    pub max_area: Option<f64>,
+    /// Grade the triangles by their distance to the boundary (refine_triangulation.py).
+    #[arg(long)]
+    pub boundary_sizing: bool,
+    /// The sizing tolerance: target edge lengths lie in [0.1·TOL, TOL] (default: the
+    /// bounding-box diagonal / 20).
+    #[arg(long, value_name = "TOL", requires = "boundary_sizing")]
+    pub tolerance: Option<f64>,
     /// Lower bound on triangle angles, degrees (0: no quality refinement).
     #[arg(long, default_value_t = 20.0, value_name = "DEGREES")]
     pub min_angle: f64,

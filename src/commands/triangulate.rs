@@ -238,7 +238,7 @@ fn write_voronoi(path: &Path, v: &Voronoi, frame: Option<&Frame>) -> Result<usiz
 
 /// `pymesh triangulate INPUT -o OUT`.
 pub fn run(g: &Global, a: TriangulateArgs) -> Result<Status> {
-    run_as(g, a, "triangulate")
+    run_as(g, a, "triangulate", None)
 }
 
 /// `pymesh retriangulate MESH -o OUT --max-area A` (PyMesh's retriangulate.py): the
@@ -247,7 +247,7 @@ pub fn retriangulate(g: &Global, r: RetriangulateArgs) -> Result<Status> {
     let a = TriangulateArgs {
         input: r.input,
         min_angle: r.min_angle,
-        max_area: Some(r.max_area),
+        max_area: r.max_area,
         max_areas: None,
         holes: Vec::new(),
         auto_hole_detection: false,
@@ -261,10 +261,17 @@ pub fn retriangulate(g: &Global, r: RetriangulateArgs) -> Result<Status> {
         format: r.format,
         out: r.out,
     };
-    run_as(g, a, "retriangulate")
+    let sizing = r.boundary_sizing.then_some(r.tolerance);
+    run_as(g, a, "retriangulate", sizing)
 }
 
-fn run_as(g: &Global, a: TriangulateArgs, command: &str) -> Result<Status> {
+/// `sizing`: the boundary-distance rule with this tolerance (None inside: the default).
+fn run_as(
+    g: &Global,
+    a: TriangulateArgs,
+    command: &str,
+    sizing: Option<Option<f64>>,
+) -> Result<Status> {
     let start = Instant::now();
     let loaded = read_data(&a.input, a.format.input_format.as_deref())?;
     if command == "retriangulate" {
@@ -276,6 +283,11 @@ fn run_as(g: &Global, a: TriangulateArgs, command: &str) -> Result<Status> {
     }
     let (mut t, frame) = triangle_of(&loaded, a.max_areas.as_deref())?;
     apply(&mut t, &a)?;
+    if let Some(tol) = sizing {
+        let s = pymesh_triangle::boundary_sizing(&t, tol)
+            .map_err(|e| anyhow!("{command}: {}: {e}", loaded.path))?;
+        t.sizing = Some(std::sync::Arc::new(s));
+    }
     let plan = OutputPlan::new(&a.out, Some(pymesh_io::Format::Ply))?;
     anyhow::ensure!(
         plan.format.kind() == Kind::Mesh,
@@ -313,6 +325,14 @@ fn run_as(g: &Global, a: TriangulateArgs, command: &str) -> Result<Status> {
     let mut fields = fields_of(&out, &t);
     fields.insert("input_kind".into(), json!(kind_name(loaded.format.kind())));
     fields.insert("dropped".into(), json!(dropped));
+    if let Some(s) = &t.sizing {
+        let i = s.info(&out);
+        fields.insert(
+            "sizing".into(),
+            json!({"rule": "boundary_distance", "tolerance": i.tolerance,
+                   "num_boundary_edges": i.num_boundary_edges, "num_oversized": i.num_oversized}),
+        );
+    }
     if g.verbose > 0 || t.verbosity > 0 {
         let i = &out.info;
         eprintln!(

@@ -472,3 +472,84 @@ fn retriangulate_keeps_the_area_and_refines() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
 }
+
+#[test]
+fn retriangulate_boundary_sizing_grades_the_triangles() {
+    let d = crate::common::tmp();
+    let s = crate::common::s;
+    // refine_triangulation.py's rule on the 2 × 1 box: tol = √5 / 20, target edges
+    // from 0.1·tol at the boundary to tol a tol away from it.
+    let sq = d.path().join("sq.ply");
+    crate::common::ok(&[
+        "generate",
+        "box",
+        "--box-min",
+        "0",
+        "0",
+        "--box-max",
+        "2",
+        "1",
+        "-o",
+        s(&sq),
+    ]);
+    let o = d.path().join("g.ply");
+    let r = crate::common::report(&["retriangulate", s(&sq), "-o", s(&o), "--boundary-sizing"]);
+    let tol = 5f64.sqrt() / 20.0;
+    assert_eq!(r["sizing"]["tolerance"], tol);
+    assert_eq!(r["sizing"]["num_boundary_edges"], 4);
+    assert_eq!(r["sizing"]["num_oversized"], 0);
+    let m = crate::common::read(&o);
+    assert!((mesh_area(&m) - 2.0).abs() < 1e-12);
+    let eq = |l: f64| 0.25 * 3f64.sqrt() * l * l;
+    // Triangles whose centroid is within 0.1·tol of the boundary are at most the
+    // smallest bound; some away from it are much larger.
+    let (mut near, mut far): (f64, f64) = (0.0, 0.0);
+    for t in m.faces.chunks(3) {
+        let p = |i: usize| {
+            [
+                m.vertices[2 * t[i] as usize],
+                m.vertices[2 * t[i] as usize + 1],
+            ]
+        };
+        let (a, b, c) = (p(0), p(1), p(2));
+        let area = 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])).abs();
+        let g = [(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0];
+        let dist = g[0].min(2.0 - g[0]).min(g[1]).min(1.0 - g[1]);
+        if dist <= 0.1 * tol {
+            near = near.max(area);
+            assert!(area <= eq(0.1 * tol) * (1.0 + 1e-12), "{area}");
+        } else if dist >= tol {
+            far = far.max(area);
+        }
+    }
+    assert!(near > 0.0 && far > 20.0 * near, "{near} {far}");
+    // --tolerance sets the scale; --max-area alone stays required otherwise.
+    let r = crate::common::report(&[
+        "retriangulate",
+        s(&sq),
+        "-o",
+        s(&o),
+        "--boundary-sizing",
+        "--tolerance",
+        "0.2",
+    ]);
+    assert_eq!(r["sizing"]["tolerance"], 0.2);
+    let out = crate::common::pymesh()
+        .args(["retriangulate", s(&sq), "-o", s(&o)])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let out = crate::common::pymesh()
+        .args([
+            "retriangulate",
+            s(&sq),
+            "-o",
+            s(&o),
+            "--boundary-sizing",
+            "--tolerance",
+            "-1",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+}

@@ -17,6 +17,9 @@
 //!   to 20.7° except at input angles under 60° (those triangles are counted), and 30°–33°
 //!   work on typical inputs.
 //!
+//! - Sizing ([`sizing`]): PyMesh's refine_triangulation.py rule, triangles small near
+//!   the boundary and growing away from it.
+//!
 //! Every topological decision is an exact predicate ([`pred`]: Shewchuk's adaptive
 //! orient2d and incircle); Steiner points are rounded constructions. Output is
 //! deterministic (one thread, fixed order).
@@ -34,12 +37,14 @@ pub mod domain;
 pub mod mesh;
 pub mod pred;
 pub mod refine;
+pub mod sizing;
 pub mod sort;
 pub mod tri;
 pub mod triangle;
 
 pub use angles::SmallAngle;
 pub use mesh::{Frame, to_mesh, triangle_from_mesh, triangle_from_plc};
+pub use sizing::{BoundarySizing, SizingInfo, boundary_sizing, refine_by_boundary_distance};
 pub use triangle::{Algorithm, Region, Triangle, TriangleInfo, TriangleOutput, Voronoi};
 
 /// Why a triangulation cannot be made.

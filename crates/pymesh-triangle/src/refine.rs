@@ -41,6 +41,8 @@ pub struct RefineParams {
     pub split_boundary: bool,
     /// Whether interior segments may be split.
     pub split_interior: bool,
+    /// A position-dependent area bound, evaluated at each triangle's centroid.
+    pub sizing: Option<std::sync::Arc<crate::sizing::BoundarySizing>>,
 }
 
 /// What refinement did.
@@ -160,12 +162,16 @@ impl<'a> Refiner<'a> {
         let l = [dist2(pb, pc), dist2(pc, pa), dist2(pa, pb)];
         let area2 = (pb[0] - pa[0]) * (pc[1] - pa[1]) - (pb[1] - pa[1]) * (pc[0] - pa[0]);
         let area = 0.5 * area2.abs();
-        let bound = self
+        let mut bound = self
             .params
             .max_area
             .get(self.tri.label[t as usize] as usize)
             .copied()
             .unwrap_or(f64::INFINITY);
+        if let Some(s) = &self.params.sizing {
+            let c = [(pa[0] + pb[0] + pc[0]) / 3.0, (pa[1] + pb[1] + pc[1]) / 3.0];
+            bound = bound.min(s.area_bound(c));
+        }
         let m = (0..3).min_by(|&x, &y| l[x].total_cmp(&l[y])).unwrap_or(0);
         let angle_bad = self.sin2 > 0.0 && area2 * area2 < self.sin2 * l[NEXT[m]] * l[PREV[m]];
         (area > bound, angle_bad, l[m])

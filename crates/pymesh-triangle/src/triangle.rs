@@ -8,6 +8,7 @@ use crate::cdt::{SegMap, delaunay, insert_segment, key};
 use crate::domain::{DomainSpec, classify};
 use crate::pred::{P2, circumcenter, min_angle_deg};
 use crate::refine::{RefineParams, Refiner, V_FREE, V_INPUT};
+use crate::sizing::BoundarySizing;
 use crate::tri::{GHOST, NEXT, NONE, OUTSIDE, PREV, Tri};
 
 /// A region seed (Triangle's regional attribute and area bound).
@@ -64,6 +65,9 @@ pub struct Triangle {
     pub verbosity: u8,
     /// Also compute the Voronoi diagram of the output vertices.
     pub voronoi: bool,
+    /// A position-dependent area bound, applied at each triangle's centroid on top of
+    /// `max_area`/`max_areas` (PyMesh's refine_triangulation.py rule).
+    pub sizing: Option<std::sync::Arc<BoundarySizing>>,
 }
 
 impl Default for Triangle {
@@ -87,6 +91,7 @@ impl Default for Triangle {
             algorithm: Algorithm::default(),
             verbosity: 0,
             voronoi: false,
+            sizing: None,
         }
     }
 }
@@ -244,7 +249,15 @@ impl Triangle {
             for k in 0..3 {
                 let (a, b) = (t[k], t[(k + 1) % 3]);
                 let c = count[&key(a, b)];
-                if (all || c != 0) && seen.insert(key(a, b)) {
+                // With `all`, an interior edge goes in once per side, both directions:
+                // its windings cancel, so the holes found from the windings are the
+                // input's (one direction would flip the winding across it).
+                let id = if all {
+                    (a as u64) << 32 | b as u64
+                } else {
+                    key(a, b)
+                };
+                if (all || c != 0) && seen.insert(id) {
                     segs.push([a, b]);
                 }
             }
@@ -312,7 +325,8 @@ impl Triangle {
         let mut max_area = vec![global];
         max_area.extend(regions.iter().map(|r| r.max_area.unwrap_or(global)));
         let any_area = max_area.iter().any(|a| a.is_finite());
-        let refine = self.min_angle > 0.0 || any_area || self.conforming_delaunay;
+        let refine =
+            self.min_angle > 0.0 || any_area || self.conforming_delaunay || self.sizing.is_some();
         let mut info = TriangleInfo {
             num_input_points: n,
             num_duplicated_points: (0..n).filter(|&v| dup[v] != v as u32).count(),
@@ -346,6 +360,7 @@ impl Triangle {
                 max_steiner: self.max_num_steiner_points.unwrap_or(guard),
                 split_boundary: self.split_boundary,
                 split_interior: true,
+                sizing: self.sizing.clone(),
             };
             let mut r = Refiner::new(&mut tri, &mut segs, &mut vseg, &angles, &params);
             r.run();
