@@ -234,10 +234,12 @@ impl Packed {
         let w = &self.0;
         let y = [w[0] - q[0], w[1] - q[1], w[2] - q[2]];
         let r2 = y[0] * y[0] + y[1] * y[1] + y[2] * y[2];
-        let r = r2.sqrt();
-        let i3 = 1.0 / (r2 * r);
-        let i5 = i3 / r2;
-        let i7 = i5 / r2;
+        // One square root and one division: the divider is the scarce unit.
+        let inv_r = 1.0 / r2.sqrt();
+        let inv_r2 = inv_r * inv_r;
+        let i3 = inv_r2 * inv_r;
+        let i5 = i3 * inv_r2;
+        let i7 = i5 * inv_r2;
         let t0 = (y[0] * w[3] + y[1] * w[4] + y[2] * w[5]) * i3;
         let mut ymy = 0.0;
         for i in 0..3 {
@@ -338,6 +340,9 @@ fn precompute(bvh: &Bvh, ni: usize, out: &mut [(Expansion, f64)]) -> f64 {
     wa + wb
 }
 
+/// Queries traversed together by [`FastWinding::winding_numbers`].
+pub const LANES: usize = 4;
+
 /// Fast winding numbers over a [`Bvh`] (Barill et al. 2018; see the module
 /// documentation).
 #[derive(Debug, Clone)]
@@ -378,38 +383,78 @@ impl<'a> FastWinding<'a> {
 
     /// The winding number at `q` (0 for an empty tree, NaN for a non-finite `q`).
     pub fn winding_number(&self, q: [f64; 3]) -> f64 {
-        if q.iter().any(|x| !x.is_finite()) {
-            return f64::NAN;
+        let mut p = [q; LANES];
+        for x in &mut p[1..] {
+            *x = [f64::NAN; 3];
+        }
+        self.winding_packet(&p)[0]
+    }
+
+    /// The winding numbers of up to [`LANES`] queries traversed together: a node is
+    /// loaded once for all of them, each lane keeps its own decisions (far: the
+    /// expansion; near: open, or the exact leaf), so every lane visits the nodes its
+    /// own traversal would, in the same depth-first order, and its sum is bitwise that
+    /// of a query alone. Lanes with a non-finite query (padding) answer NaN.
+    fn winding_packet(&self, q: &[[f64; 3]; LANES]) -> [f64; LANES] {
+        let mut out = [0.0; LANES];
+        let mut active = 0u8;
+        for (l, p) in q.iter().enumerate() {
+            if p.iter().all(|x| x.is_finite()) {
+                active |= 1 << l;
+            } else {
+                out[l] = f64::NAN;
+            }
         }
         let nodes: &[Node] = self.bvh.nodes();
-        if nodes.is_empty() {
-            return 0.0;
+        if nodes.is_empty() || active == 0 {
+            return out;
         }
         let tris = self.bvh.triangles();
-        let mut sum = 0.0;
-        let mut stack = [0u32; 100];
+        let mut sum = [0.0; LANES];
+        let mut stack = [(0u32, 0u8); 128];
+        stack[0] = (0, active);
         let mut top = 1;
         while top > 0 {
             top -= 1;
-            let ni = stack[top] as usize;
+            let (ni, mask) = stack[top];
+            let ni = ni as usize;
             let f = &self.far[ni];
-            let d = [q[0] - f[0], q[1] - f[1], q[2] - f[2]];
-            if d[0] * d[0] + d[1] * d[1] + d[2] * d[2] > f[3] {
-                sum += self.exp[ni].eval(q);
+            let mut near = 0u8;
+            for (l, p) in q.iter().enumerate() {
+                if mask & (1 << l) == 0 {
+                    continue;
+                }
+                let d = [p[0] - f[0], p[1] - f[1], p[2] - f[2]];
+                if d[0] * d[0] + d[1] * d[1] + d[2] * d[2] > f[3] {
+                    sum[l] += self.exp[ni].eval(*p);
+                } else {
+                    near |= 1 << l;
+                }
+            }
+            if near == 0 {
                 continue;
             }
             let node = &nodes[ni];
             if node.is_leaf() {
-                for s in node.slots() {
-                    sum += solid_angle(&tris[s], q);
+                for (l, p) in q.iter().enumerate() {
+                    if near & (1 << l) != 0 {
+                        for s in node.slots() {
+                            sum[l] += solid_angle(&tris[s], *p);
+                        }
+                    }
                 }
                 continue;
             }
-            stack[top] = node.first;
-            stack[top + 1] = ni as u32 + 1;
+            stack[top] = (node.first, near);
+            stack[top + 1] = (ni as u32 + 1, near);
             top += 2;
         }
-        sum / FOUR_PI
+        for l in 0..LANES {
+            if active & (1 << l) != 0 {
+                out[l] = sum[l] / FOUR_PI;
+            }
+        }
+        out
     }
 
     /// The accuracy parameter in use.
@@ -418,18 +463,25 @@ impl<'a> FastWinding<'a> {
     }
 
     /// Winding numbers at many queries, in parallel (answer `i` for `queries[i]`).
-    /// The queries run in Morton order (nearby queries touch the same nodes); each
-    /// answer is that of [`FastWinding::winding_number`], for any thread count.
+    /// The queries run in Morton order, [`LANES`] neighbours at a time through one
+    /// traversal (they open nearly the same nodes); each answer is bitwise that of
+    /// [`FastWinding::winding_number`], for any thread count.
     pub fn winding_numbers(&self, queries: &[[f64; 3]]) -> Vec<f64> {
         let order = morton_order(queries);
-        let sorted: Vec<f64> = order
-            .par_iter()
-            .with_min_len(256)
-            .map(|&i| self.winding_number(queries[i as usize]))
+        let sorted: Vec<[f64; LANES]> = order
+            .par_chunks(LANES)
+            .with_min_len(64)
+            .map(|ids| {
+                let mut p = [[f64::NAN; 3]; LANES];
+                for (x, &i) in p.iter_mut().zip(ids) {
+                    *x = queries[i as usize];
+                }
+                self.winding_packet(&p)
+            })
             .collect();
         let mut out = vec![0.0; queries.len()];
         for (k, &i) in order.iter().enumerate() {
-            out[i as usize] = sorted[k];
+            out[i as usize] = sorted[k / LANES][k % LANES];
         }
         out
     }
@@ -542,6 +594,27 @@ mod tests {
                 assert!(w.abs() < 1e-9);
             }
         }
+    }
+
+    /// The packets of `winding_numbers` give each query bitwise its lone answer,
+    /// for any count (not a multiple of the lanes) and with non-finite queries.
+    #[test]
+    fn packets_answer_as_single_queries() {
+        let bvh = Bvh::from_triangles(sphere(20));
+        let fast = FastWinding::new(&bvh, 2.0);
+        let mut q: Vec<[f64; 3]> = (0..1003)
+            .map(|i| {
+                let t = i as f64;
+                [1.3 * (0.37 * t).sin(), 1.3 * (0.71 * t).cos(), (0.13 * t).sin()]
+            })
+            .collect();
+        q[17] = [f64::NAN, 0.0, 0.0];
+        q[500] = [0.0, f64::INFINITY, 0.0];
+        let all = fast.winding_numbers(&q);
+        for (i, (&w, &p)) in all.iter().zip(&q).enumerate() {
+            assert_eq!(w.to_bits(), fast.winding_number(p).to_bits(), "query {i}");
+        }
+        assert!(all[17].is_nan() && all[500].is_nan());
     }
 
     #[test]
