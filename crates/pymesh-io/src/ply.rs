@@ -1393,6 +1393,21 @@ mod tests {
             r.extend(e(big, (i as i16 - 3).to_le_bytes()));
             r
         }
+        fn v_float3_extra(i: usize, big: bool) -> Vec<u8> {
+            let mut r: Vec<u8> = [i as f32 * 0.25, 1.0 / (i as f32 + 3.0), -(i as f32)]
+                .iter()
+                .flat_map(|x| e(big, x.to_le_bytes()))
+                .collect();
+            r.extend(e(big, (i as i32 * 3 - 2).to_le_bytes()));
+            r
+        }
+        fn f_tri_uint(i: usize, big: bool) -> Vec<u8> {
+            let mut r = vec![3u8];
+            for v in [i % 5, (i + 2) % 5, (i + 4) % 5] {
+                r.extend(e(big, (v as u32).to_le_bytes()));
+            }
+            r
+        }
         fn v_2d(i: usize, big: bool) -> Vec<u8> {
             [i as f32, (i * i) as f32]
                 .iter()
@@ -1431,6 +1446,16 @@ mod tests {
                 frec: f_quad_props,
                 nv: 5,
                 nf: 4,
+            },
+            // The common layout (float x y z first, uchar + uint lists): the fast path's
+            // loops without a type dispatch.
+            Case {
+                vprops: "property float x\nproperty float y\nproperty float z\nproperty int s\n",
+                fprops: "property list uchar uint vertex_indices\n",
+                vrec: v_float3_extra,
+                frec: f_tri_uint,
+                nv: 5,
+                nf: 5,
             },
             Case {
                 vprops: "property float x\nproperty float y\n",
@@ -1485,7 +1510,7 @@ mod tests {
                 }
             }
         }
-        assert_eq!(fast_ok, 8);
+        assert_eq!(fast_ok, 10);
     }
 
     #[test]

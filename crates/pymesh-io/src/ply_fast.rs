@@ -154,10 +154,29 @@ pub(crate) fn read(
 
     // Vertices: decode and check every coordinate in parallel chunks.
     let mut vertices = vec![0f64; nv * dim];
+    // The common layout — little-endian float x, y[, z] first — gets a loop without a
+    // type dispatch per value; any other goes through `get`.
+    let plain_f32 = !big
+        && coords
+            .iter()
+            .enumerate()
+            .all(|(k, f)| f.ty == Ty::F32 && f.offset == 4 * k);
     let ok = vertices
         .par_chunks_mut(CHUNK * dim)
         .zip(body[..vbytes].par_chunks(CHUNK * vsize))
         .all(|(out, recs)| {
+            if plain_f32 {
+                let mut finite = true;
+                for (o, r) in out.chunks_exact_mut(dim).zip(recs.chunks_exact(vsize)) {
+                    for (k, o) in o.iter_mut().enumerate() {
+                        let raw: [u8; 4] = r[4 * k..4 * k + 4].try_into().expect("record size");
+                        let v = f64::from(f32::from_le_bytes(raw));
+                        finite &= v.is_finite();
+                        *o = v;
+                    }
+                }
+                return finite || any;
+            }
             for (o, r) in out.chunks_exact_mut(dim).zip(recs.chunks_exact(vsize)) {
                 for (o, f) in o.iter_mut().zip(&coords) {
                     let v = get(&r[f.offset..], f.ty, big);
@@ -243,10 +262,30 @@ pub(crate) fn read(
         let recs = &rest[..fbytes];
         let first_index = count_at + count_ty.size();
         faces = vec![0u32; nf * k];
+        // The common layout — a uchar count then little-endian (u)int indices — gets a
+        // loop without a type dispatch per value.
+        let plain =
+            !big && count_ty == Ty::U8 && matches!(index_ty, Ty::I32 | Ty::U32) && count_at == 0;
+        let signed = index_ty == Ty::I32;
         let ok = faces
             .par_chunks_mut(CHUNK * k)
             .zip(recs.par_chunks(CHUNK * fsize))
             .all(|(out, recs)| {
+                if plain {
+                    let mut good = true;
+                    for (o, r) in out.chunks_exact_mut(k).zip(recs.chunks_exact(fsize)) {
+                        good &= r[0] as usize == k;
+                        for (j, o) in o.iter_mut().enumerate() {
+                            let raw: [u8; 4] =
+                                r[1 + 4 * j..5 + 4 * j].try_into().expect("record size");
+                            let u = u32::from_le_bytes(raw);
+                            // A negative int is ≥ 2³¹ as u32, beyond any vertex count here.
+                            good &= (u as u64) < nv as u64 && !(signed && u > i32::MAX as u32);
+                            *o = u;
+                        }
+                    }
+                    return good;
+                }
                 for (o, r) in out.chunks_exact_mut(k).zip(recs.chunks_exact(fsize)) {
                     if get_index(&r[count_at..], count_ty, big) != k as i64 {
                         return false;
