@@ -709,30 +709,35 @@ fn decode_with<const W: usize, const SIGNED: bool>(
 ) -> Result<(), IoError> {
     let count = data.len() / per.max(1);
     let corners = et.shape.corners();
-    let mut buf = [0u32; MAX_NODES];
-    let mut group = et.shape.group().map(|g| &mut elems.groups[g]);
-    if let Some(g) = group.as_mut() {
-        g.conn.reserve(count * corners);
-    }
+    // Corner nodes go straight into the group's connectivity, sized once (copying a
+    // runtime-length row per element cost a libc memmove call each); the other nodes
+    // (higher order) are checked and dropped.
+    let mut parts = et.shape.group().map(|g| {
+        let g = &mut elems.groups[g];
+        let base = g.conn.len();
+        g.conn.resize(base + count * corners, 0);
+        (&mut g.conn[base..], &mut g.ids)
+    });
     for (k, r) in data.chunks_exact(per).enumerate() {
-        for (j, slot) in buf[..et.nodes].iter_mut().enumerate() {
+        for j in 0..et.nodes {
             let o = head + W * j;
-            match resolve(tag_at::<W, SIGNED>(r, o)) {
-                Some(v) => *slot = v,
-                None => {
-                    return Err(node_error(
-                        c,
-                        start + k * per + o,
-                        tag_shown::<W, SIGNED>(r, 0),
-                        tag_shown::<W, SIGNED>(r, o),
-                        have,
-                    ));
-                }
+            let Some(v) = resolve(tag_at::<W, SIGNED>(r, o)) else {
+                return Err(node_error(
+                    c,
+                    start + k * per + o,
+                    tag_shown::<W, SIGNED>(r, 0),
+                    tag_shown::<W, SIGNED>(r, o),
+                    have,
+                ));
+            };
+            if j < corners
+                && let Some((conn, _)) = parts.as_mut()
+            {
+                conn[k * corners + j] = v;
             }
         }
-        if let Some(g) = group.as_mut() {
-            g.conn.extend_from_slice(&buf[..corners]);
-            g.ids.push(tag_at::<W, SIGNED>(r, 0));
+        if let Some((_, ids)) = parts.as_mut() {
+            ids.push(tag_at::<W, SIGNED>(r, 0));
         }
     }
     elems.total += count;
