@@ -394,13 +394,9 @@ fn mesh_area(m: &pymesh_core::Mesh) -> f64 {
         .sum()
 }
 
-#[test]
-fn retriangulate_keeps_the_area_and_refines() {
-    let d = crate::common::tmp();
-    let s = crate::common::s;
-    // PyMesh's test: more triangles, same total area; a 2D box and a tilted planar
-    // quad in 3D (x + y + z = 1), returned in its plane.
-    let sq = d.path().join("sq.ply");
+/// The 2D box [0, 2] × [0, 1] (two triangles) as `dir/sq.ply`.
+fn box_2x1(dir: &std::path::Path) -> std::path::PathBuf {
+    let sq = dir.join("sq.ply");
     crate::common::ok(&[
         "generate",
         "box",
@@ -411,8 +407,18 @@ fn retriangulate_keeps_the_area_and_refines() {
         "2",
         "1",
         "-o",
-        s(&sq),
+        crate::common::s(&sq),
     ]);
+    sq
+}
+
+#[test]
+fn retriangulate_keeps_the_area_and_refines() {
+    let d = crate::common::tmp();
+    let s = crate::common::s;
+    // PyMesh's test: more triangles, same total area; a 2D box and a tilted planar
+    // quad in 3D (x + y + z = 1), returned in its plane.
+    let sq = box_2x1(d.path());
     let quad = d.path().join("quad.obj");
     std::fs::write(
         &quad,
@@ -479,19 +485,7 @@ fn retriangulate_boundary_sizing_grades_the_triangles() {
     let s = crate::common::s;
     // refine_triangulation.py's rule on the 2 × 1 box: tol = √5 / 20, target edges
     // from 0.1·tol at the boundary to tol a tol away from it.
-    let sq = d.path().join("sq.ply");
-    crate::common::ok(&[
-        "generate",
-        "box",
-        "--box-min",
-        "0",
-        "0",
-        "--box-max",
-        "2",
-        "1",
-        "-o",
-        s(&sq),
-    ]);
+    let sq = box_2x1(d.path());
     let o = d.path().join("g.ply");
     let r = crate::common::report(&["retriangulate", s(&sq), "-o", s(&o), "--boundary-sizing"]);
     let tol = 5f64.sqrt() / 20.0;

@@ -109,18 +109,11 @@ const MAX_CELLS: usize = 1 << 22;
 impl CappedDistance {
     /// The grid over `segments` for distances up to `cap` (> 0, finite).
     pub fn new(segments: Vec<[P2; 2]>, cap: f64) -> Self {
-        let mut lo = [f64::INFINITY; 2];
-        let mut hi = [f64::NEG_INFINITY; 2];
-        for p in segments.iter().flatten() {
-            for k in 0..2 {
-                lo[k] = lo[k].min(p[k]);
-                hi[k] = hi[k].max(p[k]);
-            }
-        }
-        if segments.is_empty() {
-            lo = [0.0; 2];
-            hi = [0.0; 2];
-        }
+        let (lo, hi) = if segments.is_empty() {
+            ([0.0; 2], [0.0; 2])
+        } else {
+            bounds(segments.iter().flatten().copied())
+        };
         let mut cell = cap;
         let count = |cell: f64| -> [usize; 2] {
             std::array::from_fn(|k| (((hi[k] - lo[k]) / cell).floor() as usize).saturating_add(1))
@@ -193,6 +186,19 @@ impl CappedDistance {
     }
 }
 
+/// The bounding box of `points` (lo > hi when there are none).
+fn bounds(points: impl Iterator<Item = P2>) -> (P2, P2) {
+    points.fold(
+        ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
+        |(lo, hi), p| {
+            (
+                [lo[0].min(p[0]), lo[1].min(p[1])],
+                [hi[0].max(p[0]), hi[1].max(p[1])],
+            )
+        },
+    )
+}
+
 /// Squared distance from `p` to the segment `s`.
 fn segment_distance2(p: P2, s: &[P2; 2]) -> f64 {
     let (a, b) = (s[0], s[1]);
@@ -250,14 +256,7 @@ pub fn boundary_sizing(t: &Triangle, tol: Option<f64>) -> Result<BoundarySizing,
     let tol = match tol {
         Some(x) => x,
         None => {
-            let mut lo = [f64::INFINITY; 2];
-            let mut hi = [f64::NEG_INFINITY; 2];
-            for p in t.triangles.iter().flatten().map(|&i| t.points[i as usize]) {
-                for k in 0..2 {
-                    lo[k] = lo[k].min(p[k]);
-                    hi[k] = hi[k].max(p[k]);
-                }
-            }
+            let (lo, hi) = bounds(t.triangles.iter().flatten().map(|&i| t.points[i as usize]));
             (hi[0] - lo[0]).hypot(hi[1] - lo[1]) / 20.0
         }
     };
