@@ -201,10 +201,9 @@ impl Incidence {
 /// Sums element matrices into the global matrix. `row(e, li, out)` writes the d rows of
 /// element `e`'s matrix that belong to its local node `li`: `out[a·k·d + lj·d + b]` is the
 /// entry between unknowns (li, a) and (lj, b). Each global row block is gathered from the
-/// elements around its node: a first pass counts the distinct neighbours (so the CSR
-/// arrays are allocated once, at their final size), a second one sorts them and adds the
-/// element rows in element order (then `li`, `lj`), so the sums are the same for any
-/// thread count.
+/// elements around its node: a first pass finds and sorts the distinct neighbours (so the
+/// CSR arrays are allocated once, at their final size), a second adds the element rows in
+/// element order (then `li`, `lj`), so the sums are the same for any thread count.
 fn gather<const D: usize, const K: usize>(
     el: &Elements,
     row: impl Fn(usize, usize, &mut [f64; 36]) + Sync,
@@ -216,36 +215,31 @@ fn gather<const D: usize, const K: usize>(
     const CHUNK: usize = 2048;
     let num_chunks = n.div_ceil(CHUNK);
     let span = |c: usize| (c * CHUNK, ((c + 1) * CHUNK).min(n));
-    // The distinct nodes sharing an element with node i (i included), unsorted; `mark` is
-    // all NONE before and after.
-    let neighbours = |i: usize, mark: &mut [u32], u: &mut Vec<u32>| {
-        u.clear();
-        for (e, _) in inc.of(i) {
-            for &j in &el.nodes[e * K..e * K + K] {
-                if mark[j as usize] == NONE {
-                    mark[j as usize] = 0;
-                    u.push(j);
-                }
-            }
-        }
-    };
-    // Per chunk, each node's sorted distinct neighbours, back to back, and their counts.
+    // Per chunk, each node's sorted distinct neighbours (itself included), back to back,
+    // and their counts.
     let patterns: Vec<(Vec<u32>, Vec<u32>)> = (0..num_chunks)
         .into_par_iter()
         .map(|c| {
             let (lo, hi) = span(c);
             with_marks(n, |mark| {
-                let mut u = Vec::new();
                 let mut lens = Vec::with_capacity(hi - lo);
-                let mut all = Vec::new();
+                let mut all: Vec<u32> = Vec::new();
                 for i in lo..hi {
-                    neighbours(i, mark, &mut u);
-                    for &j in &u {
+                    let before = all.len();
+                    for (e, _) in inc.of(i) {
+                        for &j in &el.nodes[e * K..e * K + K] {
+                            if mark[j as usize] == NONE {
+                                mark[j as usize] = 0;
+                                all.push(j);
+                            }
+                        }
+                    }
+                    let u = &mut all[before..];
+                    for &j in u.iter() {
                         mark[j as usize] = NONE;
                     }
                     u.sort_unstable();
                     lens.push(u.len() as u32);
-                    all.extend_from_slice(&u);
                 }
                 (lens, all)
             })
@@ -386,22 +380,13 @@ fn cot_weights(el: &Elements, e: usize, out: &mut [f64]) -> Result<(), FemError>
         ElementKind::Tetrahedron => {
             // ∇φ_i = c_i / det with c_1..3 = b×c, c×a, a×b, c_0 = −Σ, and V = |det|/6, so
             // −V ∇φ_i·∇φ_j = −(c_i·c_j) / (6|det|): one division per tet.
-            let n = el.element(e);
-            let p0 = el.point(n[0]);
-            let (a, b, c) = (
-                sub(el.point(n[1]), p0),
-                sub(el.point(n[2]), p0),
-                sub(el.point(n[3]), p0),
-            );
-            let mut g = [[0.0; 3]; 4];
-            g[1] = cross(b, c);
-            g[2] = cross(c, a);
-            g[3] = cross(a, b);
-            let det = dot(a, g[1]);
-            if det == 0.0 || !det.is_finite() {
-                return Err(FemError::DegenerateElement(e));
-            }
-            g[0] = std::array::from_fn(|x| -(g[1][x] + g[2][x] + g[3][x]));
+            let (c, det) = el.tet_cofactors(e)?;
+            let g = [
+                std::array::from_fn(|x| -(c[0][x] + c[1][x] + c[2][x])),
+                c[0],
+                c[1],
+                c[2],
+            ];
             let f = -1.0 / (6.0 * det.abs());
             for i in 0..4 {
                 for j in i + 1..4 {

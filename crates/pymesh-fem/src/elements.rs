@@ -157,19 +157,35 @@ impl<'a> Elements<'a> {
                 Ok((g, 0.5 * a2))
             }
             ElementKind::Tetrahedron => {
-                let (a, b, c) = (sub(p(1), p(0)), sub(p(2), p(0)), sub(p(3), p(0)));
-                let det = dot(a, cross(b, c));
-                if det == 0.0 || !det.is_finite() {
-                    return Err(FemError::DegenerateElement(e));
+                let (c, det) = self.tet_cofactors(e)?;
+                for k in 0..3 {
+                    g[k + 1] = scale(c[k], 1.0 / det);
                 }
-                // Rows of J⁻¹ for J = [a b c]: (b×c, c×a, a×b) / det.
-                g[1] = scale(cross(b, c), 1.0 / det);
-                g[2] = scale(cross(c, a), 1.0 / det);
-                g[3] = scale(cross(a, b), 1.0 / det);
                 g[0] = std::array::from_fn(|x| -(g[1][x] + g[2][x] + g[3][x]));
                 Ok((g, det.abs() / 6.0))
             }
         }
+    }
+
+    /// Of tet `e` with edges a, b, c from its node 0: the rows of det·J⁻¹ for J = [a b c],
+    /// (b×c, c×a, a×b), and det = a·(b×c). Node k's hat gradient is row k−1 / det.
+    ///
+    /// # Errors
+    /// [`FemError::DegenerateElement`] when det is 0 or not finite.
+    pub fn tet_cofactors(&self, e: usize) -> Result<([[f64; 3]; 3], f64), FemError> {
+        let n = self.element(e);
+        let p0 = self.point(n[0]);
+        let (a, b, c) = (
+            sub(self.point(n[1]), p0),
+            sub(self.point(n[2]), p0),
+            sub(self.point(n[3]), p0),
+        );
+        let rows = [cross(b, c), cross(c, a), cross(a, b)];
+        let det = dot(a, rows[0]);
+        if det == 0.0 || !det.is_finite() {
+            return Err(FemError::DegenerateElement(e));
+        }
+        Ok((rows, det))
     }
 }
 

@@ -169,8 +169,7 @@ impl<'a> Refiner<'a> {
             .copied()
             .unwrap_or(f64::INFINITY);
         if let Some(s) = &self.params.sizing {
-            let c = [(pa[0] + pb[0] + pc[0]) / 3.0, (pa[1] + pb[1] + pc[1]) / 3.0];
-            bound = bound.min(s.area_bound(c));
+            bound = bound.min(s.triangle_bound(pa, pb, pc));
         }
         let m = (0..3).min_by(|&x, &y| l[x].total_cmp(&l[y])).unwrap_or(0);
         let angle_bad = self.sin2 > 0.0 && area2 * area2 < self.sin2 * l[NEXT[m]] * l[PREV[m]];

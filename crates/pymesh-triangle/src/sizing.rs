@@ -55,9 +55,18 @@ impl BoundarySizing {
             num_oversized: out
                 .faces
                 .iter()
-                .filter(|f| area(&out.vertices, f) > self.area_bound(centroid(&out.vertices, f)))
+                .filter(|f| {
+                    let [a, b, c] = f.map(|v| out.vertices[v as usize]);
+                    area(&out.vertices, f) > self.triangle_bound(a, b, c)
+                })
                 .count(),
         }
+    }
+
+    /// The area bound of the triangle `(a, b, c)`: [`BoundarySizing::area_bound`] at its
+    /// centroid.
+    pub fn triangle_bound(&self, a: P2, b: P2, c: P2) -> f64 {
+        self.area_bound([(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0])
     }
 
     /// The area bound at `p`: the equilateral triangle whose edge is the [`metric`] there.
@@ -212,16 +221,6 @@ fn segment_distance2(p: P2, s: &[P2; 2]) -> f64 {
     };
     let (dx, dy) = (wx - t * ux, wy - t * uy);
     dx * dx + dy * dy
-}
-
-/// The centroid of triangle `f` of `points`.
-pub fn centroid(points: &[P2], f: &[u32; 3]) -> P2 {
-    let (a, b, c) = (
-        points[f[0] as usize],
-        points[f[1] as usize],
-        points[f[2] as usize],
-    );
-    [(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0]
 }
 
 /// PyMesh's metric: the target edge length `clamp(d / tol, 0.1, 1) · tol` at distance `d`.

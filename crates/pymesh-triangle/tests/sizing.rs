@@ -1,6 +1,6 @@
 //! PyMesh's refine_triangulation.py rule: small triangles at the boundary, larger inside.
 
-use pymesh_triangle::sizing::{BoundarySizing, boundary_edges, centroid};
+use pymesh_triangle::sizing::{BoundarySizing, boundary_edges};
 use pymesh_triangle::{Triangle, refine_by_boundary_distance};
 
 fn area(p: &[[f64; 2]], f: &[u32; 3]) -> f64 {
@@ -58,7 +58,8 @@ fn sizing_grades_from_the_boundary_and_keeps_the_domain() {
     let mut near_max: f64 = 0.0;
     let mut far_max: f64 = 0.0;
     for f in &out.faces {
-        let b = sizing.area_bound(centroid(&out.vertices, f));
+        let [p, q, r] = f.map(|v| out.vertices[v as usize]);
+        let b = sizing.triangle_bound(p, q, r);
         let a = area(&out.vertices, f);
         assert!(a <= b, "area {a} > bound {b}");
         if b == eq(0.1 * tol) {
