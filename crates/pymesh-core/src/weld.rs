@@ -7,12 +7,17 @@
 //! depends neither on the thread count nor on the hash seed.
 //!
 //! One hash table over every corner misses the cache on nearly every probe, so the
-//! corners are split by the top bits of their hash into groups of a few ten thousand
-//! (a counting sort whose input and output are both in corner order), each group is
-//! welded with a small open-addressing table of its own (in parallel), and the unique
-//! positions are then numbered by their first corner through a prefix sum of "first
-//! corner" flags. Every pass is a parallel loop over fixed chunks or groups whose
-//! outputs are disjoint slices, so no pass depends on scheduling.
+//! work is split twice, each part with a table that stays in L2:
+//! 1. chunks of consecutive corners are welded on their own (files put neighbouring
+//!    triangles near each other, so this merges most repeats), and each chunk's unique
+//!    keys are bucketed by the top bits of their hash;
+//! 2. each hash group welds its buckets, chunk by chunk, so a key's first entry in a
+//!    group is its first appearance in the file;
+//! 3. each chunk numbers the keys that first appear in it (a chunk's numbers follow
+//!    the previous chunk's), which fixes the vertex order, and maps its corners.
+//!
+//! Every pass is a parallel loop over chunks or groups whose outputs are disjoint, so
+//! no result depends on scheduling.
 
 use rayon::prelude::*;
 
@@ -58,12 +63,6 @@ pub fn key64(p: [f64; 3]) -> Key64 {
     p.map(|c| (c + 0.0).to_bits())
 }
 
-/// Corners per chunk of the parallel passes.
-const CHUNK: usize = 1 << 16;
-
-/// Corners per group, on average, that keeps a group's table in the L2 cache.
-const GROUP_TARGET: usize = 1 << 15;
-
 #[inline]
 fn fold_mul(a: u64, b: u64) -> u64 {
     let m = u128::from(a) * u128::from(b);
@@ -84,13 +83,13 @@ impl Hasher {
 
     #[inline]
     fn hash<K: WeldKey>(self, k: &K) -> u64 {
+        // One folded multiply per 16 bytes (as foldhash does): an `f32` key takes one.
         let [a, b, c] = k.words();
-        let h = fold_mul(a ^ self.0, 0x9E37_79B9_7F4A_7C15 ^ b);
-        let h = fold_mul(h ^ b, 0xD6E8_FEB8_6659_FD93 ^ c);
+        let h = fold_mul(a ^ self.0, b ^ 0x9E37_79B9_7F4A_7C15);
         if c == 0 {
             h
         } else {
-            fold_mul(h ^ c, 0x9E37_79B9_7F4A_7C15)
+            fold_mul(h ^ c, 0xD6E8_FEB8_6659_FD93)
         }
     }
 }
@@ -116,6 +115,231 @@ impl<K: WeldKey> Corners<K> for [K] {
     }
 }
 
+/// Corners per chunk: a chunk's table (8 bytes a slot) and keys stay in L2.
+const LOCAL: usize = 3 << 13;
+
+/// Unique keys per hash group, on average, that keeps a group's table in L2.
+const GROUP_TARGET: usize = 1 << 14;
+
+/// Welds the corners of [`Corners`]: `(the distinct keys in id order, one id per
+/// corner)`; ids number the distinct positions by their first corner.
+pub fn weld<K: WeldKey>(corners: &(impl Corners<K> + ?Sized)) -> (Vec<K>, Vec<u32>) {
+    weld_with(corners, LOCAL, GROUP_TARGET)
+}
+
+/// A chunk's unique keys, welded locally, bucketed by hash group (so the group pass
+/// reads its input sequentially).
+struct Chunk<K> {
+    /// The unique keys by group, in local id order within a group.
+    keys: Vec<K>,
+    /// The local id of each of `keys`.
+    order: Vec<u32>,
+    /// Bucket `g` is `keys[bounds[g]..bounds[g + 1]]`.
+    bounds: Vec<u32>,
+}
+
+/// A hash group's weld of its buckets, taken chunk by chunk.
+struct Group {
+    /// The group id of each of its entries, in the order they were taken.
+    ids: Vec<u32>,
+    /// `(chunk, position in the chunk's keys)` of the first entry of each group id.
+    firsts: Vec<(u32, u32)>,
+    /// `firsts[first_of[k]..first_of[k + 1]]` lie in chunk `k`.
+    first_of: Vec<u32>,
+    /// Chunk `k`'s bucket starts at `ids[entry_of[k]]`.
+    entry_of: Vec<u32>,
+}
+
+fn weld_with<K: WeldKey>(
+    corners: &(impl Corners<K> + ?Sized),
+    local: usize,
+    group_target: usize,
+) -> (Vec<K>, Vec<u32>) {
+    let n = corners.len();
+    let hasher = Hasher::new();
+    // Group count from an estimate of the unique keys (a third of the corners).
+    let bits = (n / 3 / group_target)
+        .next_power_of_two()
+        .trailing_zeros()
+        .min(8);
+    let ngroups = 1usize << bits;
+    let group_of = move |h: u64| -> usize {
+        if bits == 0 {
+            0
+        } else {
+            (h >> (64 - bits)) as usize
+        }
+    };
+
+    // 1. Local weld per chunk; `faces` holds local ids until step 3.
+    let mut faces = vec![0u32; n];
+    let chunks: Vec<Chunk<K>> = faces
+        .par_chunks_mut(local)
+        .enumerate()
+        .map_init(
+            || (Slots::default(), Vec::new(), Vec::new()),
+            |(slots, keys, groups), (k, out)| {
+                let mut t = Table::new(slots, keys, out.len());
+                groups.clear();
+                for (j, o) in out.iter_mut().enumerate() {
+                    let key = corners.key(k * local + j);
+                    let h = hasher.hash(&key);
+                    let (id, new) = t.id(key, h);
+                    if new {
+                        groups.push(group_of(h) as u8);
+                    }
+                    *o = id;
+                }
+                bucket(t.keys, groups, ngroups)
+            },
+        )
+        .collect();
+    let nchunks = chunks.len();
+
+    // 2. Per group, its buckets in chunk order.
+    let groups: Vec<Group> = (0..ngroups)
+        .into_par_iter()
+        .map_init(
+            || (Slots::default(), Vec::new()),
+            |(slots, keys), g| {
+                let size: usize = chunks
+                    .iter()
+                    .map(|c| (c.bounds[g + 1] - c.bounds[g]) as usize)
+                    .sum();
+                let mut t = Table::new(slots, keys, size);
+                let mut grp = Group {
+                    ids: Vec::with_capacity(size),
+                    firsts: Vec::new(),
+                    first_of: Vec::with_capacity(nchunks + 1),
+                    entry_of: Vec::with_capacity(nchunks + 1),
+                };
+                for (k, c) in chunks.iter().enumerate() {
+                    grp.first_of.push(grp.firsts.len() as u32);
+                    grp.entry_of.push(grp.ids.len() as u32);
+                    let (a, b) = (c.bounds[g], c.bounds[g + 1]);
+                    for (&key, p) in c.keys[a as usize..b as usize].iter().zip(a..) {
+                        let (id, new) = t.id(key, hasher.hash(&key));
+                        if new {
+                            grp.firsts.push((k as u32, p));
+                        }
+                        grp.ids.push(id);
+                    }
+                }
+                grp.first_of.push(grp.firsts.len() as u32);
+                grp.entry_of.push(grp.ids.len() as u32);
+                grp
+            },
+        )
+        .collect();
+
+    // 3a. Each chunk numbers the keys first seen in it, in local id order, after the
+    // previous chunks' keys: `rank[p]` is the vertex id of the first-seen key `p`.
+    let counts: Vec<usize> = (0..nchunks)
+        .map(|k| {
+            groups
+                .iter()
+                .map(|g| (g.first_of[k + 1] - g.first_of[k]) as usize)
+                .sum()
+        })
+        .collect();
+    let total: usize = counts.iter().sum();
+    let mut vertices = vec![K::default(); total];
+    let mut base = 0u32;
+    let bases: Vec<u32> = counts
+        .iter()
+        .map(|&c| {
+            let b = base;
+            base += c as u32;
+            b
+        })
+        .collect();
+    let ranks: Vec<Vec<u32>> = split_lengths(&mut vertices, counts.iter().copied())
+        .into_par_iter()
+        .zip(&chunks)
+        .enumerate()
+        .map_init(Vec::new, |first, (k, (verts, c))| {
+            // first[l] = 1 + the position of local id l when it is first seen here.
+            first.clear();
+            first.resize(c.keys.len(), 0u32);
+            for g in &groups {
+                let fs = &g.firsts[g.first_of[k] as usize..g.first_of[k + 1] as usize];
+                for &(_, p) in fs {
+                    first[c.order[p as usize] as usize] = p + 1;
+                }
+            }
+            let mut rank = vec![u32::MAX; c.keys.len()];
+            let mut r = 0usize;
+            for &f in first.iter() {
+                if f > 0 {
+                    let p = (f - 1) as usize;
+                    verts[r] = c.keys[p];
+                    rank[p] = bases[k] + r as u32;
+                    r += 1;
+                }
+            }
+            rank
+        })
+        .collect();
+
+    // 3b. Each group's ids as vertex ids.
+    let vertex_of: Vec<Vec<u32>> = groups
+        .par_iter()
+        .map(|g| {
+            g.firsts
+                .iter()
+                .map(|&(k, p)| ranks[k as usize][p as usize])
+                .collect()
+        })
+        .collect();
+    drop(ranks);
+
+    // 3c. Each chunk's local ids as vertex ids, then its corners.
+    faces
+        .par_chunks_mut(local)
+        .zip(&chunks)
+        .enumerate()
+        .for_each_init(Vec::new, |ids, (k, (out, c))| {
+            ids.clear();
+            ids.resize(c.keys.len(), 0u32);
+            for (g, (grp, vof)) in groups.iter().zip(&vertex_of).enumerate() {
+                let ls = &c.order[c.bounds[g] as usize..c.bounds[g + 1] as usize];
+                let gid = &grp.ids[grp.entry_of[k] as usize..grp.entry_of[k + 1] as usize];
+                for (&l, &j) in ls.iter().zip(gid) {
+                    ids[l as usize] = vof[j as usize];
+                }
+            }
+            for o in out {
+                *o = ids[*o as usize];
+            }
+        });
+    (vertices, faces)
+}
+
+/// A chunk's unique keys bucketed by group (a counting sort, stable).
+fn bucket<K: WeldKey>(keys: &[K], groups: &[u8], ngroups: usize) -> Chunk<K> {
+    let mut bounds = vec![0u32; ngroups + 1];
+    for &g in groups {
+        bounds[g as usize + 1] += 1;
+    }
+    for g in 0..ngroups {
+        bounds[g + 1] += bounds[g];
+    }
+    let mut fill = bounds.clone();
+    let mut sorted = vec![K::default(); keys.len()];
+    let mut order = vec![0u32; keys.len()];
+    for (l, (&k, &g)) in keys.iter().zip(groups).enumerate() {
+        let at = &mut fill[g as usize];
+        sorted[*at as usize] = k;
+        order[*at as usize] = l as u32;
+        *at += 1;
+    }
+    Chunk {
+        keys: sorted,
+        order,
+        bounds,
+    }
+}
+
 /// Splits `v` into consecutive mutable slices of the given lengths.
 fn split_lengths<T>(mut v: &mut [T], lens: impl Iterator<Item = usize>) -> Vec<&mut [T]> {
     let mut out = Vec::new();
@@ -127,282 +351,68 @@ fn split_lengths<T>(mut v: &mut [T], lens: impl Iterator<Item = usize>) -> Vec<&
     out
 }
 
-/// Welds the corners of [`Corners`]: `(the distinct keys in id order, one id per
-/// corner)`; ids number the distinct positions by their first corner.
-///
-/// Files put neighbouring triangles near each other, so chunks of consecutive corners
-/// are welded first, each with a table that stays in the cache; the keys unique
-/// within each chunk, concatenated in chunk order, keep the first-appearance order,
-/// and only they go through the grouped weld, usually a third of the corners.
-pub fn weld<K: WeldKey>(corners: &(impl Corners<K> + ?Sized)) -> (Vec<K>, Vec<u32>) {
-    let n = corners.len();
-    let hasher = Hasher::new();
-    let mut faces = vec![0u32; n];
-    let locals: Vec<Vec<K>> = faces
-        .par_chunks_mut(LOCAL)
-        .enumerate()
-        .map_init(Vec::new, |table, (k, out)| {
-            let mut t = Table::new(table, out.len() / 3);
-            for (j, o) in out.iter_mut().enumerate() {
-                *o = t.id(corners.key(k * LOCAL + j), hasher).0;
-            }
-            t.keys
-        })
-        .collect();
-    let mut offsets = Vec::with_capacity(locals.len());
-    let mut total = 0usize;
-    for l in &locals {
-        offsets.push(total);
-        total += l.len();
-    }
-    let uniq: Vec<K> = locals.concat();
-    drop(locals);
-    let (vertices, ids) = weld_grouped(&uniq[..], hasher);
-    drop(uniq);
-    faces
-        .par_chunks_mut(LOCAL)
-        .zip(offsets)
-        .for_each(|(out, off)| {
-            for o in out {
-                *o = ids[off + *o as usize];
-            }
-        });
-    (vertices, faces)
+/// The slots of a [`Table`], reused from table to table: a slot is in use only when
+/// it carries the current generation, so a new table costs no clearing.
+#[derive(Default)]
+struct Slots {
+    v: Vec<u64>,
+    generation: u64,
 }
 
-/// Corners per chunk of the local weld (its table and keys fit in L2).
-const LOCAL: usize = 3 << 14;
-
-/// An open-addressing table of keys, ids in insertion order, grown when half full.
-/// A slot holds its key beside its id, so a probe costs one cache miss, not two.
+/// An open-addressing table of keys with ids in insertion order, sized for `expect`
+/// distinct keys at most (then at most 3/4 full), so it never grows. A slot holds its
+/// table's generation (16 bits), 16 bits of the key's hash and `id` (32 bits), with
+/// the keys beside in id order: a probe reads 8 bytes and compares a key only when
+/// the hash bits agree.
 struct Table<'a, K> {
-    slots: &'a mut Vec<(K, u32)>,
-    keys: Vec<K>,
+    slots: &'a mut [u64],
+    /// Generation and hash bits a slot of this table starts with.
+    generation: u64,
+    keys: &'a mut Vec<K>,
 }
 
 impl<'a, K: WeldKey> Table<'a, K> {
-    /// A table expecting about `expect` distinct keys, on reused `slots`.
-    fn new(slots: &'a mut Vec<(K, u32)>, expect: usize) -> Self {
-        let size = (2 * expect).next_power_of_two().max(64);
-        slots.clear();
-        slots.resize(size, (K::default(), u32::MAX));
+    /// A table for at most `expect` distinct keys, on reused `slots` and `keys`.
+    fn new(slots: &'a mut Slots, keys: &'a mut Vec<K>, expect: usize) -> Self {
+        let size = (expect + expect / 3).next_power_of_two().max(64);
+        if slots.v.len() < size || slots.generation == 0xFFFF {
+            slots.v.clear();
+            slots.v.resize(size, 0);
+            slots.generation = 0;
+        }
+        slots.generation += 1;
+        keys.clear();
         Table {
-            slots,
-            keys: Vec::with_capacity(expect),
+            slots: &mut slots.v,
+            generation: slots.generation,
+            keys,
         }
     }
 
-    /// The id of `k` and whether it is new.
-    #[inline]
-    fn id(&mut self, k: K, hasher: Hasher) -> (u32, bool) {
+    /// The id of `k` (whose hash is `h`) and whether it is new.
+    #[inline(always)]
+    fn id(&mut self, k: K, h: u64) -> (u32, bool) {
         let mask = self.slots.len() - 1;
-        let mut i = hasher.hash(&k) as usize & mask;
+        // Hash bits 32..48: the top bits pick the group, the low ones the slot.
+        let head = self.generation << 16 | (h >> 32 & 0xFFFF);
+        let mut i = h as usize & mask;
         loop {
-            let (sk, t) = self.slots[i];
-            if t == u32::MAX {
+            let s = self.slots[i];
+            if s >> 48 != self.generation {
                 let id = self.keys.len() as u32;
-                self.slots[i] = (k, id);
+                self.slots[i] = head << 32 | u64::from(id);
                 self.keys.push(k);
-                if 2 * self.keys.len() > self.slots.len() {
-                    self.grow(hasher);
-                }
                 return (id, true);
             }
-            if sk == k {
-                return (t, false);
+            if s >> 32 == head {
+                let id = s as u32;
+                if self.keys[id as usize] == k {
+                    return (id, false);
+                }
             }
             i = (i + 1) & mask;
         }
     }
-
-    fn grow(&mut self, hasher: Hasher) {
-        let size = 2 * self.slots.len();
-        self.slots.clear();
-        self.slots.resize(size, (K::default(), u32::MAX));
-        for (j, k) in self.keys.iter().enumerate() {
-            let mut i = hasher.hash(k) as usize & (size - 1);
-            while self.slots[i].1 != u32::MAX {
-                i = (i + 1) & (size - 1);
-            }
-            self.slots[i] = (*k, j as u32);
-        }
-    }
-}
-
-/// The grouped weld of [`weld`], on keys that repeat less.
-fn weld_grouped<K: WeldKey>(
-    corners: &(impl Corners<K> + ?Sized),
-    hasher: Hasher,
-) -> (Vec<K>, Vec<u32>) {
-    let n = corners.len();
-    if n == 0 {
-        return (Vec::new(), Vec::new());
-    }
-    let bits = (n / GROUP_TARGET)
-        .next_power_of_two()
-        .trailing_zeros()
-        .min(8);
-    let groups = 1usize << bits;
-    let group_of = |h: u64| -> usize {
-        if bits == 0 {
-            0
-        } else {
-            (h >> (64 - bits)) as usize
-        }
-    };
-
-    // Pass 1: the group of every corner and, per chunk, how many corners each group has.
-    let mut grp = vec![0u8; n];
-    let hist: Vec<Vec<u32>> = grp
-        .par_chunks_mut(CHUNK)
-        .enumerate()
-        .map(|(i, g)| {
-            let mut h = vec![0u32; groups];
-            for (j, g) in g.iter_mut().enumerate() {
-                let x = group_of(hasher.hash(&corners.key(i * CHUNK + j)));
-                *g = x as u8;
-                h[x] += 1;
-            }
-            h
-        })
-        .collect();
-    let mut sizes = vec![0usize; groups];
-    for h in &hist {
-        for (s, &c) in sizes.iter_mut().zip(h) {
-            *s += c as usize;
-        }
-    }
-
-    // Pass 2: (key, corner) grouped, in corner order within a group, so the welding
-    // below reads its input sequentially. Each task owns a range of groups and so a
-    // contiguous part of `entries`.
-    let tasks = groups.min(rayon::current_num_threads().max(1));
-    let per_task = groups.div_ceil(tasks);
-    let range = |t: usize| (t * per_task).min(groups)..((t + 1) * per_task).min(groups);
-    let mut entries: Vec<(K, u32)> = vec![(K::default(), 0); n];
-    split_lengths(
-        &mut entries,
-        (0..tasks).map(|t| sizes[range(t)].iter().sum()),
-    )
-    .into_par_iter()
-    .enumerate()
-    .for_each(|(t, part)| {
-        let r = range(t);
-        let mut fill = vec![0usize; r.len()];
-        let mut acc = 0;
-        for (f, &s) in fill.iter_mut().zip(&sizes[r.clone()]) {
-            *f = acc;
-            acc += s;
-        }
-        for (c, &g) in grp.iter().enumerate() {
-            let g = g as usize;
-            if r.contains(&g) {
-                part[fill[g - r.start]] = (corners.key(c), c as u32);
-                fill[g - r.start] += 1;
-            }
-        }
-    });
-
-    // Pass 3: per group, a local id for every entry (replacing its corner id), with the
-    // first corner and the key of each local id.
-    let welded: Vec<(Vec<u32>, Vec<K>)> = split_lengths(&mut entries, sizes.iter().copied())
-        .into_par_iter()
-        .map_init(Vec::new, |table, part| weld_group(part, table, hasher))
-        .collect();
-
-    // Pass 4: global ids, in order of first corners: flags, then a prefix sum per chunk.
-    // `faces` first holds each first corner's global id, then every corner's.
-    let mut first = vec![false; n];
-    for (f, _) in &welded {
-        for &c in f {
-            first[c as usize] = true;
-        }
-    }
-    let counts: Vec<u32> = first
-        .par_chunks(CHUNK)
-        .map(|f| f.iter().filter(|&&x| x).count() as u32)
-        .collect();
-    let mut starts = Vec::with_capacity(counts.len());
-    let mut total = 0u32;
-    for &c in &counts {
-        starts.push(total);
-        total += c;
-    }
-    let mut faces = vec![0u32; n];
-    faces
-        .par_chunks_mut(CHUNK)
-        .zip(first.par_chunks(CHUNK))
-        .zip(&starts)
-        .for_each(|((out, f), &s)| {
-            let mut g = s;
-            for (o, &is) in out.iter_mut().zip(f) {
-                if is {
-                    *o = g;
-                    g += 1;
-                }
-            }
-        });
-    drop(first);
-    let global: Vec<Vec<u32>> = welded
-        .par_iter()
-        .map(|(f, _)| f.iter().map(|&c| faces[c as usize]).collect())
-        .collect();
-    let mut vertices = vec![K::default(); total as usize];
-    for ((_, keys), ids) in welded.iter().zip(&global) {
-        for (k, &id) in keys.iter().zip(ids) {
-            vertices[id as usize] = *k;
-        }
-    }
-    drop(welded);
-
-    // Pass 5: every corner's global id, in corner order: per chunk, a cursor per group
-    // into the grouped entries.
-    let mut cursors = Vec::with_capacity(hist.len());
-    let mut cur = Vec::with_capacity(groups);
-    let mut acc = 0usize;
-    for &s in &sizes {
-        cur.push(acc);
-        acc += s;
-    }
-    for h in &hist {
-        cursors.push(cur.clone());
-        for (c, &x) in cur.iter_mut().zip(h) {
-            *c += x as usize;
-        }
-    }
-    faces
-        .par_chunks_mut(CHUNK)
-        .zip(grp.par_chunks(CHUNK))
-        .zip(cursors)
-        .for_each(|((out, g), mut cur)| {
-            for (o, &g) in out.iter_mut().zip(g) {
-                let g = g as usize;
-                *o = global[g][entries[cur[g]].1 as usize];
-                cur[g] += 1;
-            }
-        });
-    (vertices, faces)
-}
-
-/// Welds one group. `part` holds the group's `(key, corner)` entries in corner order;
-/// each corner id is replaced by the entry's local id. Returns the first corner and
-/// the key of each local id. `slots` is scratch space reused between groups.
-fn weld_group<K: WeldKey>(
-    part: &mut [(K, u32)],
-    slots: &mut Vec<(K, u32)>,
-    hasher: Hasher,
-) -> (Vec<u32>, Vec<K>) {
-    // Most keys reaching here are distinct (repeats were merged per chunk).
-    let mut t = Table::new(slots, part.len());
-    let mut firsts = Vec::new();
-    for e in part.iter_mut() {
-        let (id, new) = t.id(e.0, hasher);
-        if new {
-            firsts.push(e.1);
-        }
-        e.1 = id;
-    }
-    (firsts, t.keys)
 }
 
 #[cfg(test)]
@@ -423,6 +433,24 @@ mod tests {
             })
             .collect();
         (v, f)
+    }
+
+    #[test]
+    fn reused_slots_start_empty_across_generations() {
+        // More tables than generations, on one `Slots`: each must start empty.
+        let mut slots = Slots::default();
+        let mut keys = Vec::new();
+        let hasher = Hasher::new();
+        for t in 0..70_000u32 {
+            let mut table = Table::<Key>::new(&mut slots, &mut keys, 3);
+            for (i, k) in [[t, 1, 2], [t, 1, 2], [t + 1, 0, 0]]
+                .into_iter()
+                .enumerate()
+            {
+                let got = table.id(k, hasher.hash(&k));
+                assert_eq!(got, [(0, true), (0, false), (1, true)][i], "table {t}");
+            }
+        }
     }
 
     #[test]
@@ -457,9 +485,15 @@ mod tests {
                     .build()
                     .unwrap();
                 let got = pool.install(|| weld(&keys[..]));
-                let grouped = pool.install(|| weld_grouped(&keys[..], Hasher::new()));
-                assert_eq!(grouped, want, "grouped, n = {n}, threads = {threads}");
                 assert_eq!(got, want, "n = {n}, threads = {threads}");
+                // Small chunks and groups: many of each even for small inputs.
+                for (local, target) in [(3, 1), (96, 4), (999, 50)] {
+                    if local == 3 && n > 1000 {
+                        continue; // a chunk per triangle: too many chunks
+                    }
+                    let small = pool.install(|| weld_with(&keys[..], local, target));
+                    assert_eq!(small, want, "n = {n}, local = {local}, target = {target}");
+                }
                 let got64 = pool.install(|| weld(&keys64[..]));
                 assert_eq!(got64, want64, "f64, n = {n}, threads = {threads}");
             }

@@ -70,10 +70,18 @@ fn welded(keys: &(impl Corners<Key> + ?Sized), info: &mut ReadInfo) -> Result<Me
         )));
     }
     let (positions, faces) = weld(keys);
-    let vertices: Vec<f64> = positions
-        .iter()
-        .flat_map(|k| k.map(|b| f64::from(f32::from_bits(b))))
-        .collect();
+    // In parallel, so the fresh pages of the output fault in on every core.
+    let mut vertices = vec![0.0f64; 3 * positions.len()];
+    vertices
+        .par_chunks_mut(3 << 14)
+        .zip(positions.par_chunks(1 << 14))
+        .for_each(|(out, keys)| {
+            for (o, k) in out.chunks_exact_mut(3).zip(keys) {
+                for (x, &b) in o.iter_mut().zip(k) {
+                    *x = f64::from(f32::from_bits(b));
+                }
+            }
+        });
     info.num_input_faces = corners / 3;
     if corners > 0 {
         info.face_arities.insert(3, corners / 3);
@@ -121,40 +129,49 @@ fn read_binary(b: &[u8], info: &mut ReadInfo, any: bool) -> Result<Mesh, IoError
         info.notes
             .push(format!("ignored {trailing} bytes after the last facet"));
     }
-    // Checked in parallel chunks; the first bad coordinate in file order is reported.
     const FACETS: usize = 1 << 14;
     let recs = &b[HEADER..HEADER + n * RECORD];
-    let results: Vec<Result<usize, IoError>> = recs
+    let attr: usize = recs
         .par_chunks(RECORD * FACETS)
-        .enumerate()
-        .map(|(chunk, recs)| {
-            let mut attr = 0usize;
-            for (j, rec) in recs.chunks_exact(RECORD).enumerate() {
-                for k in 0..9 {
-                    let at = 12 + 4 * k;
-                    let x = f32::from_le_bytes([rec[at], rec[at + 1], rec[at + 2], rec[at + 3]]);
-                    if !x.is_finite() && !any {
-                        let i = chunk * FACETS + j;
-                        return Err(IoError::binary(
-                            (HEADER + i * RECORD + at) as u64,
-                            format!("facet {i} has a non-finite coordinate ({x})"),
-                        ));
-                    }
-                }
-                attr += usize::from(rec[48] != 0 || rec[49] != 0);
-            }
-            Ok(attr)
+        .map(|recs| {
+            recs.chunks_exact(RECORD)
+                .filter(|r| r[48] | r[49] != 0)
+                .count()
         })
-        .collect();
-    let mut attr = 0usize;
-    for r in results {
-        attr += r?;
-    }
+        .sum();
     if attr > 0 {
         info.dropped
             .push(format!("facet attribute bytes (nonzero on {attr} facets)"));
     }
-    welded(&BinaryCorners(recs), info)
+    let mesh = welded(&BinaryCorners(recs), info)?;
+    // Non-finite coordinates are rare: looked for among the welded vertices, and only
+    // then located in the file (the first in file order is reported).
+    if !any
+        && mesh
+            .vertices
+            .par_chunks(1 << 16)
+            .any(|v| v.iter().any(|x| !x.is_finite()))
+    {
+        return Err(first_non_finite(recs));
+    }
+    Ok(mesh)
+}
+
+/// The error for the first non-finite coordinate of the records (there is one).
+fn first_non_finite(recs: &[u8]) -> IoError {
+    for (i, rec) in recs.chunks_exact(RECORD).enumerate() {
+        for k in 0..9 {
+            let at = 12 + 4 * k;
+            let x = f32::from_le_bytes([rec[at], rec[at + 1], rec[at + 2], rec[at + 3]]);
+            if !x.is_finite() {
+                return IoError::binary(
+                    (HEADER + i * RECORD + at) as u64,
+                    format!("facet {i} has a non-finite coordinate ({x})"),
+                );
+            }
+        }
+    }
+    IoError::malformed("a non-finite coordinate".to_string())
 }
 
 /// The corners of binary STL records, read where they lie.
