@@ -124,7 +124,17 @@ const GROUP_TARGET: usize = 1 << 14;
 /// Welds the corners of [`Corners`]: `(the distinct keys in id order, one id per
 /// corner)`; ids number the distinct positions by their first corner.
 pub fn weld<K: WeldKey>(corners: &(impl Corners<K> + ?Sized)) -> (Vec<K>, Vec<u32>) {
-    weld_with(corners, LOCAL, GROUP_TARGET)
+    weld_with(corners, |k| k, LOCAL, GROUP_TARGET)
+}
+
+/// [`weld`], with each distinct key turned into a vertex by `vertex` as it is
+/// numbered (no array of keys in between): `(vertices in id order, one id per
+/// corner)`.
+pub fn weld_map<K: WeldKey, V: Copy + Default + Send + Sync>(
+    corners: &(impl Corners<K> + ?Sized),
+    vertex: impl Fn(K) -> V + Sync,
+) -> (Vec<V>, Vec<u32>) {
+    weld_with(corners, vertex, LOCAL, GROUP_TARGET)
 }
 
 /// A chunk's unique keys, welded locally, bucketed by hash group (so the group pass
@@ -150,11 +160,12 @@ struct Group {
     entry_of: Vec<u32>,
 }
 
-fn weld_with<K: WeldKey>(
+fn weld_with<K: WeldKey, V: Copy + Default + Send + Sync>(
     corners: &(impl Corners<K> + ?Sized),
+    vertex: impl Fn(K) -> V + Sync,
     local: usize,
     group_target: usize,
-) -> (Vec<K>, Vec<u32>) {
+) -> (Vec<V>, Vec<u32>) {
     let n = corners.len();
     let hasher = Hasher::new();
     // Group count from an estimate of the unique keys (a third of the corners).
@@ -181,14 +192,26 @@ fn weld_with<K: WeldKey>(
             |(slots, keys, groups), (k, out)| {
                 let mut t = Table::new(slots, keys, out.len());
                 groups.clear();
-                for (j, o) in out.iter_mut().enumerate() {
-                    let key = corners.key(k * local + j);
-                    let h = hasher.hash(&key);
-                    let (id, new) = t.id(key, h);
-                    if new {
-                        groups.push(group_of(h) as u8);
+                // Blocks of corners are hashed and their slots loaded first, so the
+                // cache misses of a block overlap instead of queueing behind each
+                // probe's branches.
+                const BLOCK: usize = 32;
+                let mut block = [(K::default(), 0u64); BLOCK];
+                for (b, outs) in out.chunks_mut(BLOCK).enumerate() {
+                    let first = k * local + b * BLOCK;
+                    for (j, e) in block[..outs.len()].iter_mut().enumerate() {
+                        let key = corners.key(first + j);
+                        let h = hasher.hash(&key);
+                        t.touch(h);
+                        *e = (key, h);
                     }
-                    *o = id;
+                    for (o, &(key, h)) in outs.iter_mut().zip(&block) {
+                        let (id, new) = t.id(key, h);
+                        if new {
+                            groups.push(group_of(h) as u8);
+                        }
+                        *o = id;
+                    }
                 }
                 bucket(t.keys, groups, ngroups)
             },
@@ -243,7 +266,7 @@ fn weld_with<K: WeldKey>(
         })
         .collect();
     let total: usize = counts.iter().sum();
-    let mut vertices = vec![K::default(); total];
+    let mut vertices = vec![V::default(); total];
     let mut base = 0u32;
     let bases: Vec<u32> = counts
         .iter()
@@ -272,7 +295,7 @@ fn weld_with<K: WeldKey>(
             for &f in first.iter() {
                 if f > 0 {
                     let p = (f - 1) as usize;
-                    verts[r] = c.keys[p];
+                    verts[r] = vertex(c.keys[p]);
                     rank[p] = bases[k] + r as u32;
                     r += 1;
                 }
@@ -389,6 +412,12 @@ impl<'a, K: WeldKey> Table<'a, K> {
         }
     }
 
+    /// Loads the first slot of hash `h` (into the cache: the value is unused).
+    #[inline(always)]
+    fn touch(&self, h: u64) {
+        std::hint::black_box(self.slots[h as usize & (self.slots.len() - 1)]);
+    }
+
     /// The id of `k` (whose hash is `h`) and whether it is new.
     #[inline(always)]
     fn id(&mut self, k: K, h: u64) -> (u32, bool) {
@@ -491,7 +520,7 @@ mod tests {
                     if local == 3 && n > 1000 {
                         continue; // a chunk per triangle: too many chunks
                     }
-                    let small = pool.install(|| weld_with(&keys[..], local, target));
+                    let small = pool.install(|| weld_with(&keys[..], |k| k, local, target));
                     assert_eq!(small, want, "n = {n}, local = {local}, target = {target}");
                 }
                 let got64 = pool.install(|| weld(&keys64[..]));

@@ -25,7 +25,7 @@ use crate::error::{IoError, quote};
 use crate::obj::write_num;
 use crate::text::{Lexer, number, parse_f32, strip_bom};
 use crate::{ReadInfo, ReadOptions, WriteOptions};
-use pymesh_core::weld::{Corners, Key, key, weld};
+use pymesh_core::weld::{Corners, Key, key, weld_map};
 
 const HEADER: usize = 84;
 const RECORD: usize = 50;
@@ -69,19 +69,8 @@ fn welded(keys: &(impl Corners<Key> + ?Sized), info: &mut ReadInfo) -> Result<Me
             "{corners} corners: more than 32-bit vertex ids can index"
         )));
     }
-    let (positions, faces) = weld(keys);
-    // In parallel, so the fresh pages of the output fault in on every core.
-    let mut vertices = vec![0.0f64; 3 * positions.len()];
-    vertices
-        .par_chunks_mut(3 << 14)
-        .zip(positions.par_chunks(1 << 14))
-        .for_each(|(out, keys)| {
-            for (o, k) in out.chunks_exact_mut(3).zip(keys) {
-                for (x, &b) in o.iter_mut().zip(k) {
-                    *x = f64::from(f32::from_bits(b));
-                }
-            }
-        });
+    let (vertices, faces) = weld_map(keys, |k| k.map(|b| f64::from(f32::from_bits(b))));
+    let vertices = vertices.into_flattened();
     info.num_input_faces = corners / 3;
     if corners > 0 {
         info.face_arities.insert(3, corners / 3);
