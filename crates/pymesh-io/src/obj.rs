@@ -499,6 +499,8 @@ struct FastPart {
     counts: Counts,
     faces: usize,
     arities: Arities,
+    /// Lines in the chunk (line numbers in `counts` count from the chunk's start).
+    lines: usize,
 }
 
 /// Faces per arity: small arities in an array (a map lookup per face took a tenth
@@ -527,13 +529,105 @@ impl Arities {
     }
 }
 
+/// Whether `c` ends a number on a fast line (the generic path takes any other).
+#[inline]
+fn ends_number(c: u8) -> bool {
+    matches!(c, b' ' | b'\t' | b'\r' | b'\n')
+}
+
+/// Skips blanks; at a line end, returns the length of the line with its newline.
+#[inline]
+fn blanks_to_end(b: &[u8], i: &mut usize) -> Option<usize> {
+    while *i < b.len() && matches!(b[*i], b' ' | b'\t') {
+        *i += 1;
+    }
+    match b.get(*i) {
+        None => Some(*i),
+        Some(b'\n') => Some(*i + 1),
+        Some(b'\r') if b.get(*i + 1) == Some(&b'\n') => Some(*i + 2),
+        _ => None,
+    }
+}
+
+/// The plainest `v` line (`v` and a blank at `b[0]`; finite numbers, blanks, no
+/// comment or continuation): (the first three values, how many, the line's length).
+/// `None` sends the line to the generic parse.
+#[inline]
+fn fast_v(b: &[u8]) -> Option<([f64; 3], usize, usize)> {
+    let mut i = 2;
+    let mut n = 0;
+    let mut xyz = [0.0f64; 3];
+    loop {
+        if let Some(len) = blanks_to_end(b, &mut i) {
+            return Some((xyz, n, len));
+        }
+        let (x, used) = fast_float2::parse_partial::<f64, _>(&b[i..]).ok()?;
+        i += used;
+        if (i < b.len() && !ends_number(b[i])) || !x.is_finite() {
+            return None;
+        }
+        if n < 3 {
+            xyz[n] = x;
+        }
+        n += 1;
+    }
+}
+
+/// A positive index of at most 9 digits at `b[*i]`.
+#[inline]
+fn fast_index(b: &[u8], i: &mut usize) -> Option<u64> {
+    let start = *i;
+    let mut v = 0u64;
+    while let Some(&c) = b.get(*i) {
+        let d = c.wrapping_sub(b'0');
+        if d > 9 {
+            break;
+        }
+        v = v * 10 + u64::from(d);
+        *i += 1;
+    }
+    (*i > start && *i - start <= 9 && v > 0).then_some(v)
+}
+
+/// The plainest `f` line (`f` and a blank at `b[0]`; corners `v`, `v/t`, `v//n` or
+/// `v/t/n` of positive indices): the corners (0-based) into `corners`, the largest
+/// `v`, `vt`, `vn` into `max`, and the line's length. `None` sends the line to the
+/// generic parse.
+#[inline]
+fn fast_f(b: &[u8], corners: &mut Vec<u32>, max: &mut [u64; 3]) -> Option<usize> {
+    corners.clear();
+    let mut i = 2;
+    loop {
+        if let Some(len) = blanks_to_end(b, &mut i) {
+            return Some(len);
+        }
+        let v = fast_index(b, &mut i)?;
+        max[0] = max[0].max(v);
+        corners.push((v - 1) as u32);
+        if b.get(i) == Some(&b'/') {
+            i += 1;
+            if b.get(i) != Some(&b'/') {
+                max[1] = max[1].max(fast_index(b, &mut i)?);
+            }
+            if b.get(i) == Some(&b'/') {
+                i += 1;
+                max[2] = max[2].max(fast_index(b, &mut i)?);
+            }
+        }
+        if i < b.len() && !ends_number(b[i]) {
+            return None;
+        }
+    }
+}
+
 /// Parses a chunk without knowing what precedes it; `None` on anything unusual
 /// (an error, an index 0, ...), which the exact two-pass parse then reports.
-fn fast_chunk(text: &[u8], line0: usize) -> Option<FastPart> {
+/// Line numbers count from the chunk's start.
+fn fast_chunk(text: &[u8]) -> Option<FastPart> {
     let mut lines = Lines {
         b: text,
         pos: 0,
-        line: line0,
+        line: 0,
     };
     let mut p = FastPart {
         verts: Vec::new(),
@@ -548,11 +642,52 @@ fn fast_chunk(text: &[u8], line0: usize) -> Option<FastPart> {
         counts: Counts::default(),
         faces: 0,
         arities: Default::default(),
+        lines: 0,
     };
     let c = &mut p.counts;
     let mut corners: Vec<u32> = Vec::new();
     let mut rel: Vec<(usize, i64)> = Vec::new();
-    while let Some((line, text)) = lines.next_line() {
+    let mut max = [0u64; 3];
+    loop {
+        // The plainest `v` and `f` lines without tokenizing (most lines of most files).
+        let rest = &text[lines.pos.min(text.len())..];
+        if rest.len() > 2 && matches!(rest[1], b' ' | b'\t') {
+            if rest[0] == b'v'
+                && let Some((xyz, n, len)) = fast_v(rest)
+                && n >= 2
+            {
+                let d = n.min(3);
+                if *p.dim.get_or_insert(d) != d {
+                    return None;
+                }
+                if n > 3 {
+                    c.extra_values += 1;
+                }
+                p.verts.extend_from_slice(&xyz[..d]);
+                c.recognised += 1;
+                lines.pos += len;
+                lines.line += 1;
+                continue;
+            }
+            if rest[0] == b'f'
+                && let Some(len) = fast_f(rest, &mut corners, &mut max)
+            {
+                p.faces += 1;
+                p.arities.add(corners.len());
+                if corners.len() < 3 {
+                    c.small_faces += 1;
+                } else {
+                    p.polys.push(&corners);
+                }
+                c.recognised += 1;
+                lines.pos += len;
+                lines.line += 1;
+                continue;
+            }
+        }
+        let Some((line, text)) = lines.next_line() else {
+            break;
+        };
         let text = strip_comment(&text);
         let mut toks = tokens(text);
         let Some(kw) = toks.next() else { continue };
@@ -628,18 +763,18 @@ fn fast_chunk(text: &[u8], line0: usize) -> Option<FastPart> {
             kw => c.count(kw, line, text),
         }
     }
+    p.max_v = p.max_v.max(max[0]);
+    p.max_vt = p.max_vt.max(max[1]);
+    p.max_vn = p.max_vn.max(max[2]);
+    p.lines = lines.line;
     Some(p)
 }
 
 /// The one-pass parallel read of a well-formed file (see [`fast_chunk`]); `None`
 /// sends the file to the exact two-pass read.
-fn read_one_pass(texts: &[&[u8]], line_bases: &[usize], info: &mut ReadInfo) -> Option<Mesh> {
+fn read_one_pass(texts: &[&[u8]], info: &mut ReadInfo) -> Option<Mesh> {
     use rayon::prelude::*;
-    let parts: Vec<Option<FastPart>> = texts
-        .par_iter()
-        .zip(line_bases)
-        .map(|(t, &l)| fast_chunk(t, l))
-        .collect();
+    let parts: Vec<Option<FastPart>> = texts.par_iter().map(|t| fast_chunk(t)).collect();
     let parts: Vec<FastPart> = parts.into_iter().collect::<Option<_>>()?;
     let dim = parts.iter().find_map(|p| p.dim);
     if parts.iter().any(|p| p.dim.is_some() && p.dim != dim) {
@@ -653,7 +788,12 @@ fn read_one_pass(texts: &[&[u8]], line_bases: &[usize], info: &mut ReadInfo) -> 
     let mut arities = std::collections::BTreeMap::new();
     let mut verts = Vec::with_capacity(parts.iter().map(|p| p.verts.len()).sum());
     let (mut max_v, mut max_vt, mut max_vn) = (0u64, 0u64, 0u64);
+    let mut line_base = 0;
     for mut p in parts {
+        if let Some((line, _)) = &mut p.counts.first_unknown {
+            *line += line_base;
+        }
+        line_base += p.lines;
         // Negative references must land at or after the first element of the file.
         if nvt + p.min_vt < 0 || nvn + p.min_vn < 0 {
             return None;
@@ -724,6 +864,11 @@ fn read_chunked(
             Some(t)
         })
         .collect();
+    if texts.len() > 1
+        && let Some(mesh) = read_one_pass(&texts, info)
+    {
+        return Ok(mesh);
+    }
     // Pass 1, then the bases of each chunk: line, v, vt, vn before it.
     let line_bases: Vec<usize> = texts
         .iter()
@@ -733,11 +878,6 @@ fn read_chunked(
             Some(l)
         })
         .collect();
-    if texts.len() > 1
-        && let Some(mesh) = read_one_pass(&texts, &line_bases, info)
-    {
-        return Ok(mesh);
-    }
     let scans: Vec<Scan> = texts
         .par_iter()
         .zip(&line_bases)

@@ -477,6 +477,28 @@ fn read_ascii(body: &[u8], header: &Header, info: &mut ReadInfo, any: bool) -> O
             fa = r;
         }
     }
+    // The commonest layout, parsed without tokenizing: vertices of float coordinates
+    // only (x, y[, z] in order), faces of the index list only.
+    let plain_v = nscalar_v == dim
+        && coords.iter().enumerate().all(|(i, &c)| c == i)
+        && vtypes.iter().all(|(_, t)| matches!(t, Ty::F32 | Ty::F64))
+        && vtypes.iter().all(|(_, t)| *t == vtypes[0].1);
+    let plain_f = nattr_f == 0;
+    // Indices below the vertex count and within the index type.
+    let limit = list.map_or(0, |(_, _, t)| {
+        let top = int_token(b"4294967295", t).or(int_token(b"2147483647", t));
+        let top = top.or(int_token(b"65535", t)).or(int_token(b"32767", t));
+        let top = top.or(int_token(b"255", t)).unwrap_or(127);
+        (nv as u64).min(top as u64 + 1)
+    });
+    let f32_coords = vtypes.first().is_some_and(|(_, t)| *t == Ty::F32);
+    let plain_floats = |line: &[u8], v: &mut [f64], any: bool| {
+        if f32_coords {
+            plain_numbers::<f32>(line, v, any)
+        } else {
+            plain_numbers::<f64>(line, v, any)
+        }
+    };
     let ok = texts
         .par_iter()
         .zip(vs.into_par_iter().zip(vas))
@@ -490,6 +512,9 @@ fn read_ascii(body: &[u8], header: &Header, info: &mut ReadInfo, any: bool) -> O
                 let Some(line) = lines.next() else {
                     return false;
                 };
+                if plain_v && plain_floats(line, v, any) {
+                    continue;
+                }
                 let mut toks = tokens(line);
                 let mut extra = 0;
                 for (j, (_, ty)) in vtypes.iter().enumerate() {
@@ -519,6 +544,9 @@ fn read_ascii(body: &[u8], header: &Header, info: &mut ReadInfo, any: bool) -> O
                 let Some(line) = lines.next() else {
                     return false;
                 };
+                if plain_f && plain_list(line, k, limit, f) {
+                    continue;
+                }
                 let mut toks = tokens(line);
                 for (j, (_, ty)) in ftypes.iter().enumerate() {
                     if j == pos && !face_list(&mut toks, count_ty, index_ty, k, nv, f) {
@@ -623,6 +651,72 @@ fn num_token(t: &[u8], ty: Ty) -> Option<f64> {
         Ty::F64 => crate::text::parse_f64(t),
         _ => int_token(t, ty).map(|v| v as f64),
     }
+}
+
+/// A record of exactly `out.len()` numbers parsed as `T` (blank-separated), into
+/// `out`; `false` (and `out` unspecified) for anything else, which the tokenizing
+/// parse then takes.
+#[inline]
+fn plain_numbers<T: fast_float2::FastFloat + Into<f64>>(
+    line: &[u8],
+    out: &mut [f64],
+    any: bool,
+) -> bool {
+    let mut i = 0;
+    for o in out.iter_mut() {
+        while line.get(i).is_some_and(|c| matches!(c, b' ' | b'\t')) {
+            i += 1;
+        }
+        let Ok((x, used)) = fast_float2::parse_partial::<T, _>(&line[i.min(line.len())..]) else {
+            return false;
+        };
+        let x: f64 = x.into();
+        i += used;
+        if !(x.is_finite() || any) || line.get(i).is_some_and(|c| !c.is_ascii_whitespace()) {
+            return false;
+        }
+        *o = x;
+    }
+    line[i.min(line.len())..]
+        .iter()
+        .all(u8::is_ascii_whitespace)
+}
+
+/// A face record that is only the list: `k` and `k` indices below `limit` (unsigned
+/// decimals of at most 9 digits), into `out`; `false` for anything else, which the
+/// tokenizing parse then takes (and checks the list's types).
+#[inline]
+fn plain_list(line: &[u8], k: usize, limit: u64, out: &mut [u32]) -> bool {
+    let mut i = 0;
+    let mut next = || -> Option<u64> {
+        while line.get(i).is_some_and(|c| matches!(c, b' ' | b'\t')) {
+            i += 1;
+        }
+        let start = i;
+        let mut v = 0u64;
+        while let Some(&c) = line.get(i) {
+            let d = c.wrapping_sub(b'0');
+            if d > 9 {
+                break;
+            }
+            v = v * 10 + u64::from(d);
+            i += 1;
+        }
+        let ends = line.get(i).is_none_or(|c| c.is_ascii_whitespace());
+        (i > start && i - start <= 9 && ends).then_some(v)
+    };
+    if next() != Some(k as u64) {
+        return false;
+    }
+    for o in out.iter_mut() {
+        match next() {
+            Some(v) if v < limit => *o = v as u32,
+            _ => return false,
+        }
+    }
+    line[i.min(line.len())..]
+        .iter()
+        .all(u8::is_ascii_whitespace)
 }
 
 /// The count and `k` indices of a face's list, into `out`.

@@ -39,17 +39,18 @@ impl<'a> Iterator for Tokens<'a> {
     }
 }
 
-/// Parses a token as the nearest `f64` (Rust's parser is correctly rounded).
-/// Accepts `nan`/`inf` spellings; callers check finiteness where it matters.
+/// Parses a token as the nearest `f64` (correctly rounded, the grammar of Rust's
+/// `f64::from_str`). Accepts `nan`/`inf` spellings; callers check finiteness where it
+/// matters.
 #[inline]
 pub(crate) fn parse_f64(tok: &[u8]) -> Option<f64> {
-    std::str::from_utf8(tok).ok()?.parse::<f64>().ok()
+    fast_float2::parse(tok).ok()
 }
 
 /// Parses a token as the nearest `f32`.
 #[inline]
 pub(crate) fn parse_f32(tok: &[u8]) -> Option<f32> {
-    std::str::from_utf8(tok).ok()?.parse::<f32>().ok()
+    fast_float2::parse(tok).ok()
 }
 
 /// Parses an optionally signed decimal integer.
@@ -401,6 +402,88 @@ pub(crate) fn push_int(buf: &mut Vec<u8>, v: i64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `parse_f64`/`parse_f32` accept what std's `from_str` accepts, with the same value.
+    #[test]
+    fn float_parsing_is_std_parsing() {
+        fn same<T: std::str::FromStr + Copy + PartialEq + std::fmt::Debug>(
+            s: &str,
+            ours: Option<T>,
+            is_nan: impl Fn(T) -> bool,
+        ) {
+            let std: Option<T> = s.parse().ok();
+            match (ours, std) {
+                (Some(a), Some(b)) if is_nan(a) && is_nan(b) => {}
+                (a, b) => assert_eq!(a, b, "{s:?}"),
+            }
+        }
+        let mut cases: Vec<String> = [
+            "0",
+            "-0",
+            "+0",
+            "1",
+            "1.",
+            ".5",
+            "-.5",
+            "+1.5",
+            "1e5",
+            "1E-5",
+            "1e+5",
+            "1.5e",
+            "e5",
+            "",
+            ".",
+            "+",
+            "-",
+            "1e",
+            "0x10",
+            "1_0",
+            "1.0.0",
+            " 1",
+            "1 ",
+            "inf",
+            "-inf",
+            "+Infinity",
+            "INF",
+            "NaN",
+            "nan",
+            "-nan",
+            "infinit",
+            "1e400",
+            "-1e400",
+            "1e-400",
+            "4.9e-324",
+            "2.2250738585072011e-308",
+            "2.2250738585072014e-308",
+            "1.7976931348623157e308",
+            "1.7976931348623159e308",
+            "0.1",
+            "1.3999698807356578",
+            "00000000000000000000000000000001.5",
+            "1.00000000000000011102230246251565404",
+            "9007199254740993",
+            "123456789012345678901234567890e-10",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        // Random bit patterns, shortest and exponent forms, and near-halfway digit strings.
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        for _ in 0..20_000 {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let x = f64::from_bits(state);
+            cases.push(format!("{x}"));
+            cases.push(format!("{x:e}"));
+            cases.push(format!("{:.25e}", x));
+            cases.push(format!("{}", f32::from_bits((state >> 32) as u32)));
+        }
+        for s in &cases {
+            same(s, parse_f64(s.as_bytes()), f64::is_nan);
+            same(s, parse_f32(s.as_bytes()), f32::is_nan);
+        }
+    }
 
     #[test]
     fn numbers() {
