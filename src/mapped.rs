@@ -45,9 +45,7 @@ pub fn read_file(path: &Path) -> std::io::Result<Bytes> {
         // SAFETY: the map is read-only and private; it lives as long as the `Bytes`.
         // The remaining hazard (the file changed by another process while mapped) is
         // documented above, as for every reader that maps files.
-        // `populate` maps every page in one call: faulting them in 64 KiB at a time
-        // costs ~10 ms on a 50 MB file.
-        if let Ok(m) = unsafe { memmap2::MmapOptions::new().populate().map(&file) } {
+        if let Ok(m) = unsafe { memmap2::Mmap::map(&file) } {
             return Ok(Bytes::Mapped(m));
         }
     }

@@ -223,6 +223,34 @@ impl Ids {
         self.n += 1;
     }
 
+    /// Adds the tags of `other` after these (a consecutive continuation stays a run).
+    fn append(&mut self, other: Ids) {
+        if other.n == 0 {
+            return;
+        }
+        if self.n == 0 {
+            *self = other;
+            return;
+        }
+        if self.list.is_none()
+            && other.list.is_none()
+            && other.first == self.first.wrapping_add(self.n as u64)
+        {
+            self.n += other.n;
+            return;
+        }
+        let l = self.list.get_or_insert_with(|| {
+            (0..self.n as u64)
+                .map(|k| self.first.wrapping_add(k))
+                .collect()
+        });
+        match other.list {
+            Some(o) => l.extend(o),
+            None => l.extend((0..other.n as u64).map(|k| other.first.wrapping_add(k))),
+        }
+        self.n += other.n;
+    }
+
     /// The tag → index map, and a tag that occurs twice (the first occurrence wins).
     fn map(&self) -> (IdMap, Option<u64>) {
         let Some(list) = &self.list else {
@@ -700,44 +728,69 @@ fn decode_block<const W: usize, const SIGNED: bool>(
     }
 }
 
+/// Elements per task of the parallel block decode.
+const DECODE_CHUNK: usize = 1 << 14;
+
 #[inline(always)]
 fn decode_with<const W: usize, const SIGNED: bool>(
-    resolve: impl Fn(u64) -> Option<u32>,
+    resolve: impl Fn(u64) -> Option<u32> + Sync,
     (data, start, per, head, et, have): (&[u8], usize, usize, usize, ElemType, bool),
     elems: &mut Elems,
     c: &Cur,
 ) -> Result<(), IoError> {
+    use rayon::prelude::*;
     let count = data.len() / per.max(1);
     let corners = et.shape.corners();
-    // Corner nodes go straight into the group's connectivity, sized once (copying a
-    // runtime-length row per element cost a libc memmove call each); the other nodes
-    // (higher order) are checked and dropped.
-    let mut parts = et.shape.group().map(|g| {
-        let g = &mut elems.groups[g];
-        let base = g.conn.len();
-        g.conn.resize(base + count * corners, 0);
-        (&mut g.conn[base..], &mut g.ids)
-    });
-    for (k, r) in data.chunks_exact(per).enumerate() {
-        for j in 0..et.nodes {
-            let o = head + W * j;
-            let Some(v) = resolve(tag_at::<W, SIGNED>(r, o)) else {
-                return Err(node_error(
-                    c,
-                    start + k * per + o,
-                    tag_shown::<W, SIGNED>(r, 0),
-                    tag_shown::<W, SIGNED>(r, o),
-                    have,
-                ));
-            };
-            if j < corners
-                && let Some((conn, _)) = parts.as_mut()
-            {
-                conn[k * corners + j] = v;
+    // Rows `k0..` of the block: corner nodes straight into the group's connectivity
+    // (sized once; a runtime-length row copy per element was a libc memmove call
+    // each), the other nodes (higher order) checked and dropped, tags kept as a run.
+    let rows = |k0: usize, d: &[u8], mut conn: Option<&mut [u32]>| -> Result<Ids, IoError> {
+        let mut ids = Ids::default();
+        for (k, r) in d.chunks_exact(per).enumerate() {
+            for j in 0..et.nodes {
+                let o = head + W * j;
+                let Some(v) = resolve(tag_at::<W, SIGNED>(r, o)) else {
+                    return Err(node_error(
+                        c,
+                        start + (k0 + k) * per + o,
+                        tag_shown::<W, SIGNED>(r, 0),
+                        tag_shown::<W, SIGNED>(r, o),
+                        have,
+                    ));
+                };
+                if j < corners
+                    && let Some(conn) = conn.as_deref_mut()
+                {
+                    conn[k * corners + j] = v;
+                }
             }
-        }
-        if let Some((_, ids)) = parts.as_mut() {
             ids.push(tag_at::<W, SIGNED>(r, 0));
+        }
+        Ok(ids)
+    };
+    // Chunks in parallel; the first error in file order is reported.
+    let step = DECODE_CHUNK * per;
+    let runs: Vec<Result<Ids, IoError>> = match et.shape.group() {
+        Some(g) => {
+            let g = &mut elems.groups[g];
+            let base = g.conn.len();
+            g.conn.resize(base + count * corners, 0);
+            data.par_chunks(step)
+                .zip(g.conn[base..].par_chunks_mut((DECODE_CHUNK * corners).max(1)))
+                .enumerate()
+                .map(|(i, (d, conn))| rows(i * DECODE_CHUNK, d, Some(conn)))
+                .collect()
+        }
+        None => data
+            .par_chunks(step)
+            .enumerate()
+            .map(|(i, d)| rows(i * DECODE_CHUNK, d, None))
+            .collect(),
+    };
+    for run in runs {
+        let run = run?;
+        if let Some(g) = et.shape.group() {
+            elems.groups[g].ids.append(run);
         }
     }
     elems.total += count;
@@ -877,23 +930,43 @@ impl<'a> Reader<'a> {
             c.line_end()?;
             let start = c.pos;
             let data = c.take_n(n, 28, "$Nodes data")?;
-            nodes.verts.reserve(n * 3);
-            for (k, r) in data.chunks_exact(28).enumerate() {
-                let id = le_i32(r, 0);
-                let (x, y, z) = (le_f64(r, 4), le_f64(r, 12), le_f64(r, 20));
-                if id < 0 || !(c.any || x.is_finite() & y.is_finite() & z.is_finite()) {
-                    let off = (start + k * 28) as u64;
-                    return Err(IoError::binary(
-                        off,
-                        if id < 0 {
-                            format!("negative node tag {id}")
-                        } else {
-                            format!("node {id} has a non-finite coordinate ({x}, {y}, {z})")
-                        },
-                    ));
-                }
-                nodes.ids.push(id as u64);
-                nodes.verts.extend_from_slice(&[x, y, z]);
+            let any = c.any;
+            let base = nodes.verts.len();
+            nodes.verts.resize(base + 3 * n, 0.0);
+            // Chunks in parallel; the first bad node in file order is reported.
+            use rayon::prelude::*;
+            let runs: Vec<Result<Ids, IoError>> = data
+                .par_chunks(28 * DECODE_CHUNK)
+                .zip(nodes.verts[base..].par_chunks_mut(3 * DECODE_CHUNK))
+                .enumerate()
+                .map(|(i, (data, verts))| {
+                    let mut ids = Ids::default();
+                    for (k, (r, v)) in data
+                        .chunks_exact(28)
+                        .zip(verts.chunks_exact_mut(3))
+                        .enumerate()
+                    {
+                        let id = le_i32(r, 0);
+                        let (x, y, z) = (le_f64(r, 4), le_f64(r, 12), le_f64(r, 20));
+                        if id < 0 || !(any || x.is_finite() & y.is_finite() & z.is_finite()) {
+                            let off = (start + (i * DECODE_CHUNK + k) * 28) as u64;
+                            return Err(IoError::binary(
+                                off,
+                                if id < 0 {
+                                    format!("negative node tag {id}")
+                                } else {
+                                    format!("node {id} has a non-finite coordinate ({x}, {y}, {z})")
+                                },
+                            ));
+                        }
+                        ids.push(id as u64);
+                        v.copy_from_slice(&[x, y, z]);
+                    }
+                    Ok(ids)
+                })
+                .collect();
+            for run in runs {
+                nodes.ids.append(run?);
             }
         } else {
             // "1 0 0 0\n": every node needs at least 8 bytes.
@@ -2007,6 +2080,46 @@ pub(crate) fn write(w: &mut dyn Write, mesh: &Mesh, opts: &WriteOptions) -> Resu
 mod tests {
     use super::*;
     use crate::{Format, read_mesh};
+
+    /// The tags of a block decoded in parallel chunks, appended, are the tags pushed
+    /// one by one: runs, breaks inside a chunk and at a chunk's start.
+    #[test]
+    fn appended_id_runs_are_pushed_ids() {
+        let seqs: [Vec<u64>; 5] = [
+            (1..=10).collect(),
+            (1..=5).chain(7..=10).collect(),
+            (5..=9).chain(1..=4).collect(),
+            vec![3, 3, 3, 4],
+            (0..6).map(|i| 100 - i).collect(),
+        ];
+        for seq in &seqs {
+            let mut want = Ids::default();
+            for &id in seq {
+                want.push(id);
+            }
+            for cut in [0, 1, 3, 5, seq.len()].map(|c| c.min(seq.len())) {
+                for cut2 in [cut, (cut + 2).min(seq.len())] {
+                    let mut got = Ids::default();
+                    for part in [&seq[..cut], &seq[cut..cut2], &seq[cut2..]] {
+                        let mut run = Ids::default();
+                        for &id in part {
+                            run.push(id);
+                        }
+                        got.append(run);
+                    }
+                    let tags = |i: &Ids| -> Vec<u64> {
+                        match &i.list {
+                            Some(l) => l.clone(),
+                            None => (0..i.n as u64).map(|k| i.first + k).collect(),
+                        }
+                    };
+                    assert_eq!(got.n, want.n, "{seq:?} cut {cut} {cut2}");
+                    assert_eq!(tags(&got), tags(&want), "{seq:?} cut {cut} {cut2}");
+                    assert_eq!(got.list.is_none(), want.list.is_none(), "{seq:?}");
+                }
+            }
+        }
+    }
 
     fn rd(b: &[u8]) -> Result<(Mesh, ReadInfo), IoError> {
         read_mesh(b, Format::Msh, &ReadOptions::default())
