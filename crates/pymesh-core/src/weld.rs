@@ -116,10 +116,16 @@ impl<K: WeldKey> Corners<K> for [K] {
 }
 
 /// Corners per chunk: a chunk's table (8 bytes a slot) and keys stay in L2.
+#[cfg(not(fuzzing))]
 const LOCAL: usize = 3 << 13;
+#[cfg(fuzzing)]
+const LOCAL: usize = 6;
 
 /// Unique keys per hash group, on average, that keeps a group's table in L2.
+#[cfg(not(fuzzing))]
 const GROUP_TARGET: usize = 1 << 14;
+#[cfg(fuzzing)]
+const GROUP_TARGET: usize = 1;
 
 /// Welds the corners of [`Corners`]: `(the distinct keys in id order, one id per
 /// corner)`; ids number the distinct positions by their first corner.

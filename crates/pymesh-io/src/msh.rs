@@ -729,7 +729,10 @@ fn decode_block<const W: usize, const SIGNED: bool>(
 }
 
 /// Elements per task of the parallel block decode.
+#[cfg(not(fuzzing))]
 const DECODE_CHUNK: usize = 1 << 14;
+#[cfg(fuzzing)]
+const DECODE_CHUNK: usize = 3;
 
 #[inline(always)]
 fn decode_with<const W: usize, const SIGNED: bool>(

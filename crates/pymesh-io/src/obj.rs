@@ -288,7 +288,10 @@ impl Counts {
 }
 
 /// Bytes per chunk of the parallel parse (the result does not depend on it).
+#[cfg(not(fuzzing))]
 const CHUNK_BYTES: usize = 1 << 20;
+#[cfg(fuzzing)]
+const CHUNK_BYTES: usize = 64;
 
 /// Ends of chunks of about [`CHUNK_BYTES`], each just after a newline that ends a
 /// logical line (the physical line before it does not end with a `\` continuation).
@@ -583,7 +586,7 @@ fn fast_index(b: &[u8], i: &mut usize) -> Option<u64> {
         if d > 9 {
             break;
         }
-        v = v * 10 + u64::from(d);
+        v = v.wrapping_mul(10).wrapping_add(u64::from(d));
         *i += 1;
     }
     (*i > start && *i - start <= 9 && v > 0).then_some(v)

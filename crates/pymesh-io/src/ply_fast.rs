@@ -602,7 +602,10 @@ fn read_ascii(body: &[u8], header: &Header, info: &mut ReadInfo, any: bool) -> O
 }
 
 /// Bytes per chunk of the ASCII fast path.
+#[cfg(not(fuzzing))]
 const ASCII_CHUNK: usize = 1 << 20;
+#[cfg(fuzzing)]
+const ASCII_CHUNK: usize = 64;
 
 /// The whitespace-separated tokens of a record line.
 fn tokens(line: &[u8]) -> crate::text::Tokens<'_> {
@@ -699,7 +702,7 @@ fn plain_list(line: &[u8], k: usize, limit: u64, out: &mut [u32]) -> bool {
             if d > 9 {
                 break;
             }
-            v = v * 10 + u64::from(d);
+            v = v.wrapping_mul(10).wrapping_add(u64::from(d));
             i += 1;
         }
         let ends = line.get(i).is_none_or(|c| c.is_ascii_whitespace());

@@ -93,3 +93,30 @@ fn random_bytes_never_panic() {
         }
     }
 }
+
+/// Fuzz finding (read_ply, session 7): a face index of many digits overflowed the
+/// digit accumulator of the ASCII PLY fast path (and OBJ's, which shares the idea).
+/// Long indices must fall back to the tokenizing parse and be reported.
+#[test]
+fn long_digit_indices_are_errors_not_overflows() {
+    let digits = "9".repeat(40);
+    let ply = format!(
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\n\
+         property double z\nelement face 1\nproperty list uchar int vertex_indices\n\
+         end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 {digits}\n"
+    );
+    let e = read_mesh(ply.as_bytes(), Format::Ply, &ReadOptions::default()).unwrap_err();
+    assert!(e.to_string().contains("line 13"), "{e}");
+    let ply = ply.replace(&format!("3 0 1 {digits}"), &format!("{digits} 0 1 2"));
+    read_mesh(ply.as_bytes(), Format::Ply, &ReadOptions::default()).unwrap_err();
+    for face in [
+        format!("f 1 2 {digits}"),
+        format!("f 1/{digits} 2 3"),
+        format!("f 1//{digits} 2 3"),
+    ] {
+        // Over a megabyte, so that OBJ's chunked one-pass parse (the fast path) runs.
+        let obj = format!("{}{face}\n", "v 0 0 0\n".repeat(140_000));
+        let e = read_mesh(obj.as_bytes(), Format::Obj, &ReadOptions::default()).unwrap_err();
+        assert!(e.to_string().contains("line 140001"), "{face}: {e}");
+    }
+}
