@@ -22,8 +22,8 @@ use pymesh_core::Mesh;
 use crate::error::{IoError, quote};
 use crate::poly::Polygons;
 use crate::text::{
-    check_no_nul, coord, coord_or_any, is_space, parse_i64, push_num, push_uint, strip_bom, tokens,
-    write_rows,
+    check_no_nul, coord, coord_or_any, is_space, parse_i64, push_num, push_uint, short_uint,
+    strip_bom, tokens, write_rows,
 };
 use crate::{ReadInfo, ReadOptions, WriteOptions};
 
@@ -579,17 +579,7 @@ fn fast_v(b: &[u8]) -> Option<([f64; 3], usize, usize)> {
 /// A positive index of at most 9 digits at `b[*i]`.
 #[inline]
 fn fast_index(b: &[u8], i: &mut usize) -> Option<u64> {
-    let start = *i;
-    let mut v = 0u64;
-    while let Some(&c) = b.get(*i) {
-        let d = c.wrapping_sub(b'0');
-        if d > 9 {
-            break;
-        }
-        v = v.wrapping_mul(10).wrapping_add(u64::from(d));
-        *i += 1;
-    }
-    (*i > start && *i - start <= 9 && v > 0).then_some(v)
+    short_uint(b, i).filter(|&v| v > 0)
 }
 
 /// The plainest `f` line (`f` and a blank at `b[0]`; corners `v`, `v/t`, `v//n` or

@@ -18,7 +18,7 @@ use pymesh_core::{Domain, Mesh};
 
 use crate::error::{IoError, quote};
 use crate::poly::{Polygons, spread_rows};
-use crate::text::{Lexer, coord_or_any, number, parse_i64, strip_bom};
+use crate::text::{Lexer, coord_or_any, number, parse_i64, short_uint, skip_blanks, strip_bom};
 use crate::text::{push_num, push_uint, write_rows};
 use crate::{ReadInfo, ReadOptions, WriteOptions};
 
@@ -75,6 +75,109 @@ fn count(lx: &mut Lexer, what: &str) -> Result<usize, IoError> {
 /// Colour channel names for 3 or 4 values.
 const RGBA: [&str; 4] = ["red", "green", "blue", "alpha"];
 
+/// A vertex record of exactly three numbers (finite unless `any`) alone on its line,
+/// into `out`: the fast path of plain `OFF` files. `None` leaves it to the tokens.
+#[inline]
+fn plain_vertex(line: &[u8], any: bool, out: &mut [f64; 3]) -> Option<usize> {
+    let mut i = 0;
+    for o in out.iter_mut() {
+        skip_blanks(line, &mut i);
+        let (x, used) = fast_float2::parse_partial::<f64, _>(&line[i.min(line.len())..]).ok()?;
+        i += used;
+        if !(x.is_finite() || any) || line.get(i).is_some_and(|c| !c.is_ascii_whitespace()) {
+            return None;
+        }
+        *o = x;
+    }
+    line[i.min(line.len())..]
+        .iter()
+        .all(u8::is_ascii_whitespace)
+        .then_some(3)
+}
+
+/// A face record alone on its line, a count `k` and `k` indices below `nv` (short
+/// unsigned decimals) and nothing else, into `out`: its token count. `None` leaves it
+/// to the tokens (colours, wrapped records, signs, errors).
+#[inline]
+fn plain_face(line: &[u8], nv: usize, out: &mut Vec<u32>) -> Option<usize> {
+    let mut i = 0;
+    let mut next = || -> Option<u64> {
+        skip_blanks(line, &mut i);
+        let v = short_uint(line, &mut i)?;
+        line.get(i)
+            .is_none_or(|c| c.is_ascii_whitespace())
+            .then_some(v)
+    };
+    let k = next()? as usize;
+    out.clear();
+    for _ in 0..k {
+        let v = next()?;
+        if v >= nv as u64 {
+            return None;
+        }
+        out.push(v as u32);
+    }
+    line[i.min(line.len())..]
+        .iter()
+        .all(u8::is_ascii_whitespace)
+        .then_some(1 + k)
+}
+
+/// A face record token by token (wrapped over lines, with colours after the
+/// indices): `(k, how many colour values)`, the indices in `corners`, the first four
+/// colours in `col`.
+fn face_tokens(
+    lx: &mut Lexer,
+    nv: usize,
+    i: usize,
+    nf: usize,
+    corners: &mut Vec<u32>,
+    col: &mut [f64; 4],
+) -> Result<(usize, usize), IoError> {
+    let t0 = lx.next_tok().ok_or_else(|| {
+        IoError::parse(
+            lx.last_line(),
+            format!("unexpected end of file: header says {nf} faces, found {i}"),
+        )
+    })?;
+    let line = t0.line;
+    let k = parse_i64(t0.s)
+        .and_then(|v| usize::try_from(v).ok())
+        .ok_or_else(|| {
+            IoError::parse(
+                line,
+                format!("expected a face's vertex count, found {}", quote(t0.s)),
+            )
+        })?;
+    let on_line = lx.tokens_left_on_line();
+    let extra = if t0.first_on_line && on_line >= k {
+        on_line - k
+    } else {
+        0
+    };
+    corners.clear();
+    for _ in 0..k {
+        let t = lx.expect("a face index")?;
+        let v = parse_i64(t.s)
+            .ok_or_else(|| IoError::parse(t.line, format!("bad face index {}", quote(t.s))))?;
+        if v < 0 || v as u64 >= nv as u64 {
+            return Err(IoError::parse(
+                t.line,
+                format!("face index {v} out of range ({nv} vertices)"),
+            ));
+        }
+        corners.push(v as u32);
+    }
+    for e in 0..extra {
+        let t = lx.expect("a face colour")?;
+        let v = number(t.s, t.line)?;
+        if let Some(c) = col.get_mut(e) {
+            *c = v;
+        }
+    }
+    Ok((k, extra))
+}
+
 pub(crate) fn read(bytes: &[u8], opts: &ReadOptions, info: &mut ReadInfo) -> Result<Mesh, IoError> {
     let b = strip_bom(bytes);
     let mut lx = Lexer::new(b, true);
@@ -128,7 +231,14 @@ pub(crate) fn read(bytes: &[u8], opts: &ReadOptions, info: &mut ReadInfo) -> Res
     let mut vcolour: Vec<f64> = Vec::new();
     let mut vcolour_width: Option<usize> = None; // None = not yet seen; Some(0) = inconsistent
     let mut extras_seen = 0usize;
+    let plain = !flags.c && !flags.n && !flags.st;
     for i in 0..nv {
+        let mut xyz = [0.0f64; 3];
+        if plain && lx.whole_line_record(|line| plain_vertex(line, opts.allow_non_finite, &mut xyz))
+        {
+            verts.extend_from_slice(&xyz);
+            continue;
+        }
         let t0 = lx.next_tok().ok_or_else(|| {
             IoError::parse(
                 lx.last_line(),
@@ -185,48 +295,12 @@ pub(crate) fn read(bytes: &[u8], opts: &ReadOptions, info: &mut ReadInfo) -> Res
     let mut fextra: Option<usize> = None; // Some(usize::MAX) = inconsistent
     let mut small = 0usize;
     for i in 0..nf {
-        let t0 = lx.next_tok().ok_or_else(|| {
-            IoError::parse(
-                lx.last_line(),
-                format!("unexpected end of file: header says {nf} faces, found {i}"),
-            )
-        })?;
-        let line = t0.line;
-        let k = parse_i64(t0.s)
-            .and_then(|v| usize::try_from(v).ok())
-            .ok_or_else(|| {
-                IoError::parse(
-                    line,
-                    format!("expected a face's vertex count, found {}", quote(t0.s)),
-                )
-            })?;
-        let on_line = lx.tokens_left_on_line();
-        let extra = if t0.first_on_line && on_line >= k {
-            on_line - k
-        } else {
-            0
-        };
-        corners.clear();
-        for _ in 0..k {
-            let t = lx.expect("a face index")?;
-            let v = parse_i64(t.s)
-                .ok_or_else(|| IoError::parse(t.line, format!("bad face index {}", quote(t.s))))?;
-            if v < 0 || v as u64 >= nv as u64 {
-                return Err(IoError::parse(
-                    t.line,
-                    format!("face index {v} out of range ({nv} vertices)"),
-                ));
-            }
-            corners.push(v as u32);
-        }
         let mut col = [0.0f64; 4];
-        for e in 0..extra {
-            let t = lx.expect("a face colour")?;
-            let v = number(t.s, t.line)?;
-            if let Some(c) = col.get_mut(e) {
-                *c = v;
-            }
-        }
+        let (k, extra) = if lx.whole_line_record(|line| plain_face(line, nv, &mut corners)) {
+            (corners.len(), 0)
+        } else {
+            face_tokens(&mut lx, nv, i, nf, &mut corners, &mut col)?
+        };
         info.num_input_faces += 1;
         *info.face_arities.entry(k).or_insert(0) += 1;
         if k < 3 {
@@ -352,6 +426,42 @@ mod tests {
 
     fn rd(s: &str) -> Result<(Mesh, ReadInfo), IoError> {
         read_mesh(s.as_bytes(), Format::Off, &ReadOptions::default())
+    }
+
+    /// The whole-line fast path gives what the token-by-token parse gives: the same
+    /// records, once one per line and once each wrapped over two lines (which only
+    /// the token parse takes), read bitwise equal.
+    #[test]
+    fn plain_lines_read_as_wrapped_records() {
+        let mut state = 7u64;
+        let mut rnd = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            state >> 11
+        };
+        let nv = 50;
+        let (mut plain, mut wrapped) = (String::new(), String::new());
+        for s in [&mut plain, &mut wrapped] {
+            s.push_str(&format!("OFF\n{nv} 40 0\n"));
+        }
+        for i in 0..nv {
+            let x = [rnd(), rnd(), rnd()].map(|r| f64::from_bits(r >> 2) * 1e-300);
+            let x = [x[0], -(i as f64) * 0.1, x[2] * 1e290];
+            plain.push_str(&format!("{} {:e}\t{}\r\n", x[0], x[1], x[2]));
+            wrapped.push_str(&format!("{}\n {:e} {}\n", x[0], x[1], x[2]));
+        }
+        for _ in 0..40 {
+            let k = 3 + (rnd() % 3) as usize;
+            let idx: Vec<String> = (0..k).map(|_| (rnd() % nv as u64).to_string()).collect();
+            plain.push_str(&format!("{k} {}  \n", idx.join(" ")));
+            wrapped.push_str(&format!("{k} {}\n{}\n", idx[0], idx[1..].join(" ")));
+        }
+        let (a, _) = rd(&plain).unwrap();
+        let (b, _) = rd(&wrapped).unwrap();
+        assert_eq!(a.faces, b.faces);
+        let bits = |m: &Mesh| m.vertices.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&a), bits(&b));
     }
 
     #[test]

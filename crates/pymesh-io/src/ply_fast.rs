@@ -692,21 +692,11 @@ fn plain_numbers<T: fast_float2::FastFloat + Into<f64>>(
 fn plain_list(line: &[u8], k: usize, limit: u64, out: &mut [u32]) -> bool {
     let mut i = 0;
     let mut next = || -> Option<u64> {
-        while line.get(i).is_some_and(|c| matches!(c, b' ' | b'\t')) {
-            i += 1;
-        }
-        let start = i;
-        let mut v = 0u64;
-        while let Some(&c) = line.get(i) {
-            let d = c.wrapping_sub(b'0');
-            if d > 9 {
-                break;
-            }
-            v = v.wrapping_mul(10).wrapping_add(u64::from(d));
-            i += 1;
-        }
-        let ends = line.get(i).is_none_or(|c| c.is_ascii_whitespace());
-        (i > start && i - start <= 9 && ends).then_some(v)
+        crate::text::skip_blanks(line, &mut i);
+        let v = crate::text::short_uint(line, &mut i)?;
+        line.get(i)
+            .is_none_or(|c| c.is_ascii_whitespace())
+            .then_some(v)
     };
     if next() != Some(k as u64) {
         return false;

@@ -74,6 +74,33 @@ pub(crate) fn parse_i64(tok: &[u8]) -> Option<i64> {
     Some(if neg { -v } else { v })
 }
 
+/// An unsigned decimal of 1 to 9 digits at `b[*i]` (advancing `*i` past its
+/// digits), for the readers' fast paths; `None` for anything else (longer numbers
+/// go to the tokenizing parse).
+#[inline]
+pub(crate) fn short_uint(b: &[u8], i: &mut usize) -> Option<u64> {
+    let start = *i;
+    let mut v = 0u64;
+    while let Some(&c) = b.get(*i) {
+        let d = c.wrapping_sub(b'0');
+        if d > 9 {
+            break;
+        }
+        // Wrapping: more than 9 digits is refused below, whatever the value.
+        v = v.wrapping_mul(10).wrapping_add(u64::from(d));
+        *i += 1;
+    }
+    (*i > start && *i - start <= 9).then_some(v)
+}
+
+/// Advances `*i` past spaces and tabs.
+#[inline]
+pub(crate) fn skip_blanks(b: &[u8], i: &mut usize) {
+    while b.get(*i).is_some_and(|c| matches!(c, b' ' | b'\t')) {
+        *i += 1;
+    }
+}
+
 /// A coordinate: a number that must be finite. `what` names it in the message.
 pub(crate) fn coord(tok: &[u8], line: usize) -> Result<f64, IoError> {
     match parse_f64(tok) {
@@ -231,6 +258,30 @@ impl<'a> Lexer<'a> {
             while i < b.len() && !is_space(b[i]) && !(self.comments && b[i] == b'#') {
                 i += 1;
             }
+        }
+    }
+
+    /// Parses the next record with `parse` when it starts a line: `parse` gets that
+    /// line (without its newline) and returns how many tokens it took, or `None` to
+    /// leave the record to the token-by-token parse (then nothing is consumed).
+    pub(crate) fn whole_line_record(
+        &mut self,
+        parse: impl FnOnce(&'a [u8]) -> Option<usize>,
+    ) -> bool {
+        self.skip_space();
+        if self.tokens_on_line != 0 || self.pos >= self.b.len() {
+            return false;
+        }
+        let rest = &self.b[self.pos..];
+        let end = memchr::memchr(b'\n', rest).unwrap_or(rest.len());
+        match parse(&rest[..end]) {
+            Some(n) => {
+                self.pos += end;
+                self.tokens_on_line = n;
+                self.last_line = self.line;
+                true
+            }
+            None => false,
         }
     }
 
