@@ -36,8 +36,8 @@ use rayon::prelude::*;
 use crate::error::{IoError, quote};
 use crate::poly::{Polygons, spread_rows};
 use crate::text::{
-    Lexer, check_no_nul, coord_or_any, parse_f64, parse_i64, push_int, push_num, push_uint,
-    strip_bom, write_rows,
+    Lexer, blank_floats, blank_rest, blank_uint, check_no_nul, coord_or_any, parse_f64, parse_i64,
+    push_int, push_num, push_uint, strip_bom, write_rows,
 };
 use crate::{ReadInfo, ReadOptions, WriteOptions};
 
@@ -329,6 +329,32 @@ fn ascii_count(lx: &mut Lexer, kw: &str, tokens: usize) -> Result<usize, IoError
     Ok(n)
 }
 
+/// A row of `out.len()` numbers (finite unless `any`) and a short unsigned reference,
+/// alone on its line: the fast path of `Vertices`. `None` leaves it to the tokens.
+#[inline]
+fn plain_vertex_row(line: &[u8], out: &mut [f64], any: bool, r: &mut f64) -> Option<usize> {
+    let mut i = 0;
+    blank_floats(line, &mut i, out, any)?;
+    *r = blank_uint(line, &mut i)? as f64;
+    blank_rest(line, i).then_some(out.len() + 1)
+}
+
+/// A row of `out.len()` vertex indices in `1..=limit` and a short unsigned reference,
+/// alone on its line, as 0-based indices: the fast path of element sections.
+#[inline]
+fn plain_element_row(line: &[u8], out: &mut [u32], limit: u64, r: &mut f64) -> Option<usize> {
+    let mut i = 0;
+    for o in out.iter_mut() {
+        let v = blank_uint(line, &mut i)?;
+        if v < 1 || v > limit {
+            return None;
+        }
+        *o = (v - 1) as u32;
+    }
+    *r = blank_uint(line, &mut i)? as f64;
+    blank_rest(line, i).then_some(out.len() + 1)
+}
+
 fn ascii_ref(lx: &mut Lexer, kw: &str) -> Result<f64, IoError> {
     let t = lx.expect("a reference")?;
     match parse_i64(t.s) {
@@ -385,7 +411,15 @@ pub(crate) fn read(bytes: &[u8], opts: &ReadOptions, info: &mut ReadInfo) -> Res
                 let n = ascii_count(&mut lx, "Vertices", dim + 1)?;
                 s.verts.reserve(n * dim);
                 s.vrefs.reserve(n);
+                let mut row = [0.0f64; 3];
+                let mut r = 0.0;
                 for i in 0..n {
+                    let any = opts.allow_non_finite;
+                    if lx.whole_line_record(|l| plain_vertex_row(l, &mut row[..dim], any, &mut r)) {
+                        s.verts.extend_from_slice(&row[..dim]);
+                        s.vrefs.push(r);
+                        continue;
+                    }
                     for _ in 0..dim {
                         let c = lx.next_tok().ok_or_else(|| {
                             IoError::parse(
@@ -416,7 +450,16 @@ pub(crate) fn read(bytes: &[u8], opts: &ReadOptions, info: &mut ReadInfo) -> Res
                 e.checked &= nv.is_some();
                 e.idx.reserve(n * k);
                 e.refs.reserve(n);
+                let limit = nv.map_or(u64::from(u32::MAX), |nv| nv as u64);
+                let mut row = [0u32; 8];
+                let mut r = 0.0;
                 for i in 0..n {
+                    if lx.whole_line_record(|l| plain_element_row(l, &mut row[..k], limit, &mut r))
+                    {
+                        e.idx.extend_from_slice(&row[..k]);
+                        e.refs.push(r);
+                        continue;
+                    }
                     for _ in 0..k {
                         let c = lx.next_tok().ok_or_else(|| {
                             IoError::parse(
@@ -1056,6 +1099,40 @@ fn write_binary_version(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The whole-line fast path reads what the token parse reads: rows one per line
+    /// and the same rows wrapped over two lines (token parse only), bitwise equal,
+    /// references included.
+    #[test]
+    fn plain_rows_read_as_wrapped_rows() {
+        let (mut plain, mut wrapped) = (String::new(), String::new());
+        for s in [&mut plain, &mut wrapped] {
+            s.push_str("MeshVersionFormatted 2\nDimension 3\nVertices\n30\n");
+        }
+        for i in 0..30u32 {
+            let x = [f64::from(i) / 7.0, -1e-300 * f64::from(i), 3.0e17 + f64::from(i)];
+            plain.push_str(&format!("{} {:e}\t{} {}\r\n", x[0], x[1], x[2], i % 3));
+            wrapped.push_str(&format!("{} {:e}\n{} {}\n", x[0], x[1], x[2], i % 3));
+        }
+        for s in [&mut plain, &mut wrapped] {
+            s.push_str("Tetrahedra\n20\n");
+        }
+        for i in 0..20u32 {
+            let t = [1 + i, 2 + i, 3 + i, 11 + i];
+            plain.push_str(&format!("{} {} {} {} {}\n", t[0], t[1], t[2], t[3], i % 2));
+            wrapped.push_str(&format!("{} {}\n{} {} {}\n", t[0], t[1], t[2], t[3], i % 2));
+        }
+        for s in [&mut plain, &mut wrapped] {
+            s.push_str("End\n");
+        }
+        let rd = |s: &str| read(s.as_bytes(), &ReadOptions::default(), &mut ReadInfo::default());
+        let (a, b) = (rd(&plain).unwrap(), rd(&wrapped).unwrap());
+        let bits = |m: &Mesh| m.vertices.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&a), bits(&b));
+        assert_eq!(a.voxels, b.voxels);
+        assert!(!a.attributes.is_empty());
+        assert_eq!(a.attributes, b.attributes);
+    }
 
     #[test]
     fn sniffing() {

@@ -18,7 +18,8 @@ use pymesh_core::{Domain, Mesh};
 
 use crate::error::{IoError, quote};
 use crate::poly::{Polygons, spread_rows};
-use crate::text::{Lexer, coord_or_any, number, parse_i64, short_uint, skip_blanks, strip_bom};
+use crate::text::strip_bom;
+use crate::text::{Lexer, blank_floats, blank_rest, blank_uint, coord_or_any, number, parse_i64};
 use crate::text::{push_num, push_uint, write_rows};
 use crate::{ReadInfo, ReadOptions, WriteOptions};
 
@@ -80,19 +81,8 @@ const RGBA: [&str; 4] = ["red", "green", "blue", "alpha"];
 #[inline]
 fn plain_vertex(line: &[u8], any: bool, out: &mut [f64; 3]) -> Option<usize> {
     let mut i = 0;
-    for o in out.iter_mut() {
-        skip_blanks(line, &mut i);
-        let (x, used) = fast_float2::parse_partial::<f64, _>(&line[i.min(line.len())..]).ok()?;
-        i += used;
-        if !(x.is_finite() || any) || line.get(i).is_some_and(|c| !c.is_ascii_whitespace()) {
-            return None;
-        }
-        *o = x;
-    }
-    line[i.min(line.len())..]
-        .iter()
-        .all(u8::is_ascii_whitespace)
-        .then_some(3)
+    blank_floats(line, &mut i, out, any)?;
+    blank_rest(line, i).then_some(3)
 }
 
 /// A face record alone on its line, a count `k` and `k` indices below `nv` (short
@@ -101,26 +91,16 @@ fn plain_vertex(line: &[u8], any: bool, out: &mut [f64; 3]) -> Option<usize> {
 #[inline]
 fn plain_face(line: &[u8], nv: usize, out: &mut Vec<u32>) -> Option<usize> {
     let mut i = 0;
-    let mut next = || -> Option<u64> {
-        skip_blanks(line, &mut i);
-        let v = short_uint(line, &mut i)?;
-        line.get(i)
-            .is_none_or(|c| c.is_ascii_whitespace())
-            .then_some(v)
-    };
-    let k = next()? as usize;
+    let k = blank_uint(line, &mut i)? as usize;
     out.clear();
     for _ in 0..k {
-        let v = next()?;
+        let v = blank_uint(line, &mut i)?;
         if v >= nv as u64 {
             return None;
         }
         out.push(v as u32);
     }
-    line[i.min(line.len())..]
-        .iter()
-        .all(u8::is_ascii_whitespace)
-        .then_some(1 + k)
+    blank_rest(line, i).then_some(1 + k)
 }
 
 /// A face record token by token (wrapped over lines, with colours after the

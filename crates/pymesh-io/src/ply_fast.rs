@@ -691,18 +691,11 @@ fn plain_numbers<T: fast_float2::FastFloat + Into<f64>>(
 #[inline]
 fn plain_list(line: &[u8], k: usize, limit: u64, out: &mut [u32]) -> bool {
     let mut i = 0;
-    let mut next = || -> Option<u64> {
-        crate::text::skip_blanks(line, &mut i);
-        let v = crate::text::short_uint(line, &mut i)?;
-        line.get(i)
-            .is_none_or(|c| c.is_ascii_whitespace())
-            .then_some(v)
-    };
-    if next() != Some(k as u64) {
+    if crate::text::blank_uint(line, &mut i) != Some(k as u64) {
         return false;
     }
     for o in out.iter_mut() {
-        match next() {
+        match crate::text::blank_uint(line, &mut i) {
             Some(v) if v < limit => *o = v as u32,
             _ => return false,
         }

@@ -93,6 +93,42 @@ pub(crate) fn short_uint(b: &[u8], i: &mut usize) -> Option<u64> {
     (*i > start && *i - start <= 9).then_some(v)
 }
 
+/// `out.len()` blank-separated numbers from `line[*i..]` (finite unless `any`),
+/// each ended by whitespace or the line's end, for the readers' fast paths; `None`
+/// for anything else (the tokenizing parse then takes the record).
+#[inline]
+pub(crate) fn blank_floats(line: &[u8], i: &mut usize, out: &mut [f64], any: bool) -> Option<()> {
+    for o in out.iter_mut() {
+        skip_blanks(line, i);
+        let (x, used) = fast_float2::parse_partial::<f64, _>(&line[(*i).min(line.len())..]).ok()?;
+        *i += used;
+        if !(x.is_finite() || any) || line.get(*i).is_some_and(|c| !c.is_ascii_whitespace()) {
+            return None;
+        }
+        *o = x;
+    }
+    Some(())
+}
+
+/// A short unsigned decimal (see [`short_uint`]) after blanks, ended by whitespace or
+/// the line's end.
+#[inline]
+pub(crate) fn blank_uint(line: &[u8], i: &mut usize) -> Option<u64> {
+    skip_blanks(line, i);
+    let v = short_uint(line, i)?;
+    line.get(*i)
+        .is_none_or(|c| c.is_ascii_whitespace())
+        .then_some(v)
+}
+
+/// Whether only whitespace follows `line[i..]`.
+#[inline]
+pub(crate) fn blank_rest(line: &[u8], i: usize) -> bool {
+    line[i.min(line.len())..]
+        .iter()
+        .all(u8::is_ascii_whitespace)
+}
+
 /// Advances `*i` past spaces and tabs.
 #[inline]
 pub(crate) fn skip_blanks(b: &[u8], i: &mut usize) {
