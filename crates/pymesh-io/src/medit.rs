@@ -1110,7 +1110,11 @@ mod tests {
             s.push_str("MeshVersionFormatted 2\nDimension 3\nVertices\n30\n");
         }
         for i in 0..30u32 {
-            let x = [f64::from(i) / 7.0, -1e-300 * f64::from(i), 3.0e17 + f64::from(i)];
+            let x = [
+                f64::from(i) / 7.0,
+                -1e-300 * f64::from(i),
+                3.0e17 + f64::from(i),
+            ];
             plain.push_str(&format!("{} {:e}\t{} {}\r\n", x[0], x[1], x[2], i % 3));
             wrapped.push_str(&format!("{} {:e}\n{} {}\n", x[0], x[1], x[2], i % 3));
         }
@@ -1125,7 +1129,13 @@ mod tests {
         for s in [&mut plain, &mut wrapped] {
             s.push_str("End\n");
         }
-        let rd = |s: &str| read(s.as_bytes(), &ReadOptions::default(), &mut ReadInfo::default());
+        let rd = |s: &str| {
+            read(
+                s.as_bytes(),
+                &ReadOptions::default(),
+                &mut ReadInfo::default(),
+            )
+        };
         let (a, b) = (rd(&plain).unwrap(), rd(&wrapped).unwrap());
         let bits = |m: &Mesh| m.vertices.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
         assert_eq!(bits(&a), bits(&b));
