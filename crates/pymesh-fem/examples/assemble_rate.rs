@@ -1,5 +1,5 @@
 //! Assembly rate on a Kuhn-subdivided box (6·n³ tets, default n = 56: 1.05M tets), in
-//! process, best of 5: `cargo run --release -p pymesh-fem --example assemble_rate [n]`.
+//! process, first and best of 5: `cargo run --release -p pymesh-fem --example assemble_rate [n]`.
 
 use std::time::Instant;
 
@@ -37,18 +37,24 @@ fn main() {
         MatrixType::Mass,
         MatrixType::Stiffness,
     ] {
-        let mut best = f64::INFINITY;
+        let (mut best, mut first) = (f64::INFINITY, 0.0);
         let mut nnz = 0;
-        for _ in 0..5 {
+        for run in 0..5 {
             let t0 = Instant::now();
             let a = assemble(&el, t, &Material::default()).expect("assembles");
-            best = best.min(t0.elapsed().as_secs_f64());
+            let dt = t0.elapsed().as_secs_f64();
+            if run == 0 {
+                first = dt;
+            }
+            best = best.min(dt);
             nnz = a.nnz();
         }
+        // The first run pays for fresh pages, as the one-shot command does.
         println!(
-            "{:>10}: {} tets, nnz {nnz}, best {:.1} ms = {:.1} M nnz/s",
+            "{:>10}: {} tets, nnz {nnz}, first {:.1} ms, best {:.1} ms = {:.1} M nnz/s",
             t.name(),
             el.num_elements(),
+            first * 1e3,
             best * 1e3,
             nnz as f64 / best / 1e6
         );

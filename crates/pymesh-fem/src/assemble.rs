@@ -200,14 +200,20 @@ impl Incidence {
 
 /// Sums element matrices into the global matrix. `row(e, li, out)` writes the d rows of
 /// element `e`'s matrix that belong to its local node `li`: `out[a·k·d + lj·d + b]` is the
-/// entry between unknowns (li, a) and (lj, b). Each global row block is gathered from the
-/// elements around its node: a first pass finds and sorts the distinct neighbours (so the
-/// CSR arrays are allocated once, at their final size), a second adds the element rows in
-/// element order (then `li`, `lj`), so the sums are the same for any thread count.
+/// entry between unknowns (li, a) and (lj, b); it returns false when the element cannot
+/// give them (degenerate), and gather then returns `None`. Each global row block is
+/// gathered from the elements around its node: a first pass finds and sorts the distinct
+/// neighbours (so the CSR arrays are allocated once, at their final size), a second adds
+/// the element rows in element order (then `li`, `lj`), so the sums are the same for any
+/// thread count.
+///
+/// `row` may compute its element's geometry on the spot, once per node of the element:
+/// the same arithmetic each time, so the same bits, and no per-element array to write and
+/// read back (stiffness: 104 bytes a tet).
 fn gather<const D: usize, const K: usize>(
     el: &Elements,
-    row: impl Fn(usize, usize, &mut [f64; 36]) + Sync,
-) -> SparseMatrix {
+    row: impl Fn(usize, usize, &mut [f64; 36]) -> bool + Sync,
+) -> Option<SparseMatrix> {
     debug_assert_eq!(el.per(), K);
     let (d, kd) = (D, K * D);
     let n = el.num_vertices();
@@ -266,6 +272,7 @@ fn gather<const D: usize, const K: usize>(
         pieces.push((c, pattern, ci, cd));
         (ri, rd) = (rest_i, rest_d);
     }
+    let failed = std::sync::atomic::AtomicBool::new(false);
     pieces
         .into_par_iter()
         .for_each(|(c, (lens, all), cols, vals)| {
@@ -290,16 +297,39 @@ fn gather<const D: usize, const K: usize>(
                         }
                     }
                     let rows = &mut vals[at..at + d * m];
+                    // The node's own block gets a term from every element: summed in
+                    // registers, not through memory (a chain of dependent adds).
+                    let own = mark[i] as usize;
+                    let mut diag = [[0.0f64; D]; D];
                     for (e, li) in inc.of(i) {
-                        row(e, li, &mut buf);
+                        if !row(e, li, &mut buf) {
+                            failed.store(true, std::sync::atomic::Ordering::Relaxed);
+                            for &j in u {
+                                mark[j as usize] = NONE;
+                            }
+                            return;
+                        }
                         let nodes: &[u32; K] = el.nodes[e * K..e * K + K].try_into().unwrap();
                         for (lj, &j) in nodes.iter().enumerate() {
+                            if lj == li {
+                                for (a, da) in diag.iter_mut().enumerate() {
+                                    for (b, x) in da.iter_mut().enumerate() {
+                                        *x += buf[a * kd + lj * d + b];
+                                    }
+                                }
+                                continue;
+                            }
                             let s = mark[j as usize] as usize;
                             for a in 0..d {
                                 for b in 0..d {
                                     rows[a * m + s * d + b] += buf[a * kd + lj * d + b];
                                 }
                             }
+                        }
+                    }
+                    for (a, da) in diag.iter().enumerate() {
+                        for (b, &x) in da.iter().enumerate() {
+                            rows[a * m + own * d + b] = x;
                         }
                     }
                     for &j in u {
@@ -309,13 +339,25 @@ fn gather<const D: usize, const K: usize>(
                 }
             })
         });
-    SparseMatrix {
+    if failed.into_inner() {
+        return None;
+    }
+    Some(SparseMatrix {
         rows: n * d,
         cols: n * d,
         indptr,
         indices,
         data,
-    }
+    })
+}
+
+/// The error of the first element (in element order) for which `check` fails: what a
+/// [`gather`] that returned `None` reports, the same on every run.
+fn first_error(el: &Elements, check: impl Fn(usize) -> Result<(), FemError> + Sync) -> FemError {
+    (0..el.num_elements())
+        .into_par_iter()
+        .find_map_first(|e| check(e).err())
+        .unwrap_or_else(|| FemError::InvalidMesh("an element failed without an error".into()))
 }
 
 /// "Not seen" in the per-thread node marks of [`gather`].
@@ -345,17 +387,23 @@ fn locals(
     f: impl Fn(usize, &mut [f64]) -> Result<(), FemError> + Sync,
 ) -> Result<Vec<f64>, FemError> {
     let mut out = vec![0.0; el.num_elements() * len];
-    out.par_chunks_mut(len)
+    let failed = out
+        .par_chunks_mut(len)
         .with_min_len(1024)
         .enumerate()
-        .try_for_each(|(e, block)| f(e, block))?;
+        .try_for_each(|(e, block)| f(e, block))
+        .is_err();
+    if failed {
+        // Which error a parallel loop stops at depends on the schedule: name the first.
+        return Err(first_error(el, |e| f(e, &mut vec![0.0; len])));
+    }
     Ok(out)
 }
 
 /// Slot of the node pair {i, j} (i ≠ j) among an element's k(k−1)/2 pairs, in the order
 /// (0,1), (0,2), (0,3), (1,2), (1,3), (2,3) (triangles: the first two, then (1,2)).
-fn pair_slot(k: usize, i: usize, j: usize) -> usize {
-    let (i, j) = (i.min(j), i.max(j));
+const fn pair_slot(k: usize, i: usize, j: usize) -> usize {
+    let (i, j) = if i < j { (i, j) } else { (j, i) };
     i * (2 * k - i - 1) / 2 + (j - i - 1)
 }
 
@@ -403,9 +451,31 @@ fn cot_weights(el: &Elements, e: usize, out: &mut [f64]) -> Result<(), FemError>
 /// semidefinite, rows sum to 0). Only the weights are stored: 3 or 6 values per element,
 /// not 9 or 16.
 fn cot_row<const K: usize>(w: &[f64], li: usize, scale: f64, out: &mut [f64; 36]) {
+    // pair_slot(K, li, lj) by table: this runs once per (node, element) and the
+    // arithmetic form costs more than the lookup.
+    const SLOTS: [[[usize; 4]; 4]; 2] = {
+        let mut t = [[[0; 4]; 4]; 2];
+        let mut k = 3;
+        while k <= 4 {
+            let mut i = 0;
+            while i < k {
+                let mut j = 0;
+                while j < k {
+                    if i != j {
+                        t[k - 3][i][j] = pair_slot(k, i, j);
+                    }
+                    j += 1;
+                }
+                i += 1;
+            }
+            k += 1;
+        }
+        t
+    };
+    let slots = &SLOTS[K - 3][li];
     let mut s = 0.0;
     for lj in (0..K).filter(|&lj| lj != li) {
-        let x = w[pair_slot(K, li, lj)];
+        let x = w[slots[lj]];
         s += x;
         out[lj] = x * scale;
     }
@@ -415,11 +485,15 @@ fn cot_row<const K: usize>(w: &[f64], li: usize, scale: f64, out: &mut [f64; 36]
 /// The cotangent matrix times `scale` (1: libigl's cotmatrix; −ρ: PyMesh's laplacian).
 fn scaled_cotmatrix(el: &Elements, scale: f64) -> Result<SparseMatrix, FemError> {
     fn with<const K: usize>(el: &Elements, scale: f64) -> Result<SparseMatrix, FemError> {
+        // Kept per element (3 or 6 values): recomputing them at each of the k nodes costs
+        // more than writing and reading them back (measured on the 1M-tet box).
         let np = K * (K - 1) / 2;
         let w = locals(el, np, |e, b| cot_weights(el, e, b))?;
         Ok(gather::<1, K>(el, |e, li, out| {
             cot_row::<K>(&w[e * np..(e + 1) * np], li, scale, out);
-        }))
+            true
+        })
+        .expect("cotangent rows never fail"))
     }
     match el.kind {
         ElementKind::Triangle => with::<3>(el, scale),
@@ -463,7 +537,9 @@ pub fn mass(el: &Elements, density: f64) -> Result<SparseMatrix, FemError> {
             for (lj, o) in out.iter_mut().take(K).enumerate() {
                 *o = measure[e] * if li == lj { dg } else { off };
             }
+            true
         })
+        .expect("mass rows never fail")
     }
     Ok(match el.kind {
         ElementKind::Triangle => with::<3>(el, &measure, dg, off),
@@ -628,30 +704,21 @@ fn strain_block(g: &[[f64; 3]; 4], k: usize, d: usize, out: &mut [f64]) {
 /// [`FemError::Unsupported`] on a surface in 3D; [`FemError::DegenerateElement`].
 pub fn stiffness(el: &Elements, material: &Material) -> Result<SparseMatrix, FemError> {
     check_solid(el, "stiffness")?;
-    let (k, d) = (el.per(), el.dim);
+    let d = el.dim;
     let (lambda, mu) = material.lame(d);
-    // Per element: the k gradients (3 values each), then ρ·|e|.
-    let per = 3 * k + 1;
-    let grads = locals(el, per, |e, out| {
-        let (g, vol) = el.gradients(e)?;
-        for (i, gi) in g.iter().take(k).enumerate() {
-            out[3 * i..3 * i + 3].copy_from_slice(gi);
-        }
-        out[3 * k] = vol * material.density;
-        Ok(())
-    })?;
     fn with<const D: usize, const K: usize>(
         el: &Elements,
-        grads: &[f64],
+        density: f64,
         lambda: f64,
         mu: f64,
-    ) -> SparseMatrix {
-        let (per, kd) = (3 * K + 1, K * D);
+    ) -> Result<SparseMatrix, FemError> {
+        let kd = K * D;
         gather::<D, K>(el, |e, li, out| {
-            let g = &grads[e * per..(e + 1) * per];
-            let (gi, f) = (&g[3 * li..3 * li + 3], g[3 * K]);
-            for lj in 0..K {
-                let gj = &g[3 * lj..3 * lj + 3];
+            let Ok((g, vol)) = el.gradients(e) else {
+                return false;
+            };
+            let (gi, f) = (g[li], vol * density);
+            for (lj, gj) in g.iter().take(K).enumerate() {
                 let gg: f64 = (0..D).map(|x| gi[x] * gj[x]).sum();
                 for a in 0..D {
                     for b in 0..D {
@@ -662,13 +729,15 @@ pub fn stiffness(el: &Elements, material: &Material) -> Result<SparseMatrix, Fem
                     }
                 }
             }
+            true
         })
+        .ok_or_else(|| first_error(el, |e| el.gradients(e).map(|_| ())))
     }
-    Ok(if d == 2 {
-        with::<2, 3>(el, &grads, lambda, mu)
+    if d == 2 {
+        with::<2, 3>(el, material.density, lambda, mu)
     } else {
-        with::<3, 4>(el, &grads, lambda, mu)
-    })
+        with::<3, 4>(el, material.density, lambda, mu)
+    }
 }
 
 /// PyMesh's `displacement_strain`: (m·s)×(n·d), row e·s + v gives the Voigt slot v of the

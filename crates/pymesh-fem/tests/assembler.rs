@@ -441,6 +441,25 @@ fn errors_are_typed() {
         assemble(&el, MatrixType::Laplacian, &STEEL),
         Err(pymesh_fem::FemError::DegenerateElement(0))
     ));
+    // Flattened tets 5 and 3: the first in element order is the one named, whatever the
+    // schedule (stiffness computes its gradients inside the parallel gather).
+    let mut flat = grid3d(2);
+    for e in [5, 3] {
+        flat.voxels[4 * e + 1] = flat.voxels[4 * e];
+    }
+    let el = Elements::from_mesh(&flat).unwrap();
+    for t in [
+        MatrixType::Stiffness,
+        MatrixType::Laplacian,
+        MatrixType::Gradient,
+    ] {
+        for _ in 0..20 {
+            assert!(matches!(
+                assemble(&el, t, &STEEL),
+                Err(pymesh_fem::FemError::DegenerateElement(3))
+            ));
+        }
+    }
     let bad = Material {
         poisson: 0.5,
         ..STEEL
