@@ -130,70 +130,62 @@ pub fn assemble(
 }
 
 /// For each node, the corners that use it, packed as `e << 2 | li` (no division when
-/// read), in element order: a CSR of `num_vertices + 1` offsets. `Elements::from_mesh`
-/// guarantees fewer than 2³⁰ elements.
+/// read), in element order. `Elements::from_mesh` guarantees fewer than 2³⁰ elements, so
+/// a part's offsets fit in u32.
+///
+/// Built as one CSR per contiguous element range (one range per thread): each range
+/// counts and fills only its own elements, and a node's corners are its rows in the
+/// ranges in order, which is element order whatever the number of ranges.
 struct Incidence {
-    start: Vec<usize>,
+    parts: Vec<IncidencePart>,
+}
+
+/// The incidence of one element range: node `i` has `uses[start[i]..start[i + 1]]`.
+struct IncidencePart {
+    start: Vec<u32>,
     uses: Vec<u32>,
 }
 
 impl Incidence {
-    /// Built in parallel over node ranges: each range scans all corners and keeps its own,
-    /// so its slice of `uses` is filled in element order by one task (the same output for
-    /// any number of ranges).
     fn new(el: &Elements) -> Self {
         let n = el.num_vertices();
         let k = el.per();
-        let ranges = rayon::current_num_threads().clamp(1, n.max(1));
-        let bound = |r: usize| r * n / ranges;
-        let counts: Vec<Vec<usize>> = (0..ranges)
+        let m = el.num_elements();
+        let ranges = rayon::current_num_threads().clamp(1, m.max(1));
+        let bound = |r: usize| r * m / ranges;
+        let parts = (0..ranges)
             .into_par_iter()
             .map(|r| {
-                let (lo, hi) = (bound(r) as u32, bound(r + 1) as u32);
-                let mut c = vec![0usize; (hi - lo) as usize];
-                for &v in el.nodes {
-                    if v >= lo && v < hi {
-                        c[(v - lo) as usize] += 1;
-                    }
+                let (e0, e1) = (bound(r), bound(r + 1));
+                let nodes = &el.nodes[e0 * k..e1 * k];
+                let mut start = vec![0u32; n + 1];
+                for &v in nodes {
+                    start[v as usize + 1] += 1;
                 }
-                c
-            })
-            .collect();
-        let mut start = Vec::with_capacity(n + 1);
-        start.push(0usize);
-        for &c in counts.iter().flatten() {
-            start.push(start.last().unwrap() + c);
-        }
-        let mut uses = vec![0u32; el.nodes.len()];
-        let mut pieces = Vec::with_capacity(ranges);
-        let mut rest = &mut uses[..];
-        for r in 0..ranges {
-            let (piece, tail) = rest.split_at_mut(start[bound(r + 1)] - start[bound(r)]);
-            pieces.push((r, piece));
-            rest = tail;
-        }
-        pieces.into_par_iter().for_each(|(r, piece)| {
-            let (lo, hi) = (bound(r), bound(r + 1));
-            let base = start[lo];
-            let mut next: Vec<usize> = start[lo..hi].iter().map(|&s| s - base).collect();
-            let (lo, hi) = (lo as u32, hi as u32);
-            for (e, nodes) in el.nodes.chunks_exact(k).enumerate() {
-                for (li, &v) in nodes.iter().enumerate() {
-                    if v >= lo && v < hi {
-                        let slot = &mut next[(v - lo) as usize];
-                        piece[*slot] = (e << 2 | li) as u32;
+                for i in 0..n {
+                    start[i + 1] += start[i];
+                }
+                let mut next = start[..n].to_vec();
+                let mut uses = vec![0u32; nodes.len()];
+                for (le, corners) in nodes.chunks_exact(k).enumerate() {
+                    let e = ((e0 + le) << 2) as u32;
+                    for (li, &v) in corners.iter().enumerate() {
+                        let slot = &mut next[v as usize];
+                        uses[*slot as usize] = e | li as u32;
                         *slot += 1;
                     }
                 }
-            }
-        });
-        Self { start, uses }
+                IncidencePart { start, uses }
+            })
+            .collect();
+        Self { parts }
     }
 
     /// The (element, local index) pairs of node `i`, in element order.
     fn of(&self, i: usize) -> impl Iterator<Item = (usize, usize)> + '_ {
-        self.uses[self.start[i]..self.start[i + 1]]
+        self.parts
             .iter()
+            .flat_map(move |p| &p.uses[p.start[i] as usize..p.start[i + 1] as usize])
             .map(|&u| ((u >> 2) as usize, (u & 3) as usize))
     }
 }
