@@ -108,7 +108,7 @@ fn run_op_with(
     let plan = plan_for(&io.out, loaded.format)?;
     let read_time = start.elapsed().as_secs_f64();
     let mut outcome = op(&mesh).map_err(|e| anyhow!("{command}: {e:#}"))?;
-    drop(mesh);
+    drop_in_background(mesh);
     let compute_time = start.elapsed().as_secs_f64() - read_time;
     let dropped = fit_and_write(g, &plan, &mut outcome.mesh)?;
     let write_time = start.elapsed().as_secs_f64() - read_time - compute_time;
@@ -133,6 +133,14 @@ fn run_op_with(
         write_report(path, report, io.out.pretty)?;
     }
     Ok(Status::Success)
+}
+
+/// Frees `mesh` on another thread: unmapping a large input's pages then overlaps the
+/// write of the output instead of delaying it (dropped here if no thread starts).
+pub(crate) fn drop_in_background(mesh: Mesh) {
+    let _ = std::thread::Builder::new()
+        .name("pymesh-free".into())
+        .spawn(move || drop(mesh));
 }
 
 fn info(pairs: &[(&str, Value)]) -> Map<String, Value> {

@@ -4,7 +4,7 @@
 use std::collections::HashMap;
 
 use pymesh_core::Mesh;
-use pymesh_core::weld::{key64, weld};
+use pymesh_core::weld::{Corners, Key64, key64, weld_map};
 use rayon::prelude::*;
 
 use super::{from_raw, renumber_vertices};
@@ -108,25 +108,57 @@ fn before(importance: Option<&[f64]>, a: u32, b: u32) -> bool {
 /// is the smallest index of each group), each group keeping its first vertex in
 /// visiting order.
 fn exact_groups(mesh: &Mesh, importance: Option<&[f64]>) -> (Vec<u32>, Vec<u32>) {
-    let nv = mesh.num_vertices();
-    let d = mesh.dim;
-    let keys: Vec<[u64; 3]> = (0..nv)
-        .into_par_iter()
-        .map(|v| {
-            let p = &mesh.vertices[v * d..(v + 1) * d];
-            key64([p[0], p[1], if d == 3 { p[2] } else { 0.0 }])
-        })
-        .collect();
-    let (unique, index_map) = weld(&keys[..]);
-    drop(keys);
-    let mut kept = vec![u32::MAX; unique.len()];
-    for (v, &g) in index_map.iter().enumerate() {
-        let best = &mut kept[g as usize];
-        if *best == u32::MAX || before(importance, v as u32, *best) {
-            *best = v as u32;
+    // Keys are read from the vertices as the weld visits them (no #V × 24-byte copy),
+    // and the weld makes no vertices: the kept input vertex is copied later, sign of
+    // zero included.
+    let positions = Positions {
+        vertices: &mesh.vertices,
+        dim: mesh.dim,
+    };
+    let (_, index_map) = weld_map(&positions, |_| ());
+    let kept = match importance {
+        // Ids are numbered by first appearance: the first of each id is its smallest
+        // member, which is the one visited first.
+        None => {
+            let mut kept = Vec::new();
+            for (v, &g) in index_map.iter().enumerate() {
+                if g as usize == kept.len() {
+                    kept.push(v as u32);
+                }
+            }
+            kept
         }
-    }
+        Some(_) => {
+            let groups = index_map.iter().max().map_or(0, |&g| g as usize + 1);
+            let mut kept = vec![u32::MAX; groups];
+            for (v, &g) in index_map.iter().enumerate() {
+                let best = &mut kept[g as usize];
+                if *best == u32::MAX || before(importance, v as u32, *best) {
+                    *best = v as u32;
+                }
+            }
+            kept
+        }
+    };
     (index_map, kept)
+}
+
+/// The vertices of a mesh as weld corners (2D positions get z = 0).
+struct Positions<'a> {
+    vertices: &'a [f64],
+    dim: usize,
+}
+
+impl Corners<Key64> for Positions<'_> {
+    fn len(&self) -> usize {
+        self.vertices.len() / self.dim
+    }
+
+    #[inline]
+    fn key(&self, v: usize) -> Key64 {
+        let p = &self.vertices[v * self.dim..(v + 1) * self.dim];
+        key64([p[0], p[1], if self.dim == 3 { p[2] } else { 0.0 }])
+    }
 }
 
 /// From `keep` (the vertex whose place each vertex takes) to the output numbering:

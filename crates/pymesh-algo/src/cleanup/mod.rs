@@ -33,6 +33,7 @@ pub use submesh::submesh;
 pub use transform::{rigid_transform, scale_mesh};
 
 use pymesh_core::Mesh;
+use rayon::prelude::*;
 
 /// An empty mesh with the same dimension and element arities as `mesh`.
 pub(crate) fn like(mesh: &Mesh) -> Mesh {
@@ -49,8 +50,14 @@ pub(crate) fn like(mesh: &Mesh) -> Mesh {
 pub(crate) fn renumber_vertices(mesh: &Mesh, kept: &[u32], index_map: &[u32]) -> Mesh {
     let mut out = like(mesh);
     out.vertices = pick_vertices(mesh, kept);
-    out.faces = mesh.faces.iter().map(|&i| index_map[i as usize]).collect();
-    out.voxels = mesh.voxels.iter().map(|&i| index_map[i as usize]).collect();
+    let remap = |e: &[u32]| -> Vec<u32> {
+        e.par_iter()
+            .with_min_len(1 << 14)
+            .map(|&i| index_map[i as usize])
+            .collect()
+    };
+    out.faces = remap(&mesh.faces);
+    out.voxels = remap(&mesh.voxels);
     crate::carry::carry_all(mesh, &mut out, Some(kept), None, None);
     out
 }
@@ -106,14 +113,27 @@ pub(crate) fn extract(
 
 /// The coordinates of vertices `kept` of `mesh`, in that order: #kept × dim.
 pub(crate) fn pick_vertices(mesh: &Mesh, kept: &[u32]) -> Vec<f64> {
-    let d = mesh.dim;
-    kept.iter()
-        .flat_map(|&v| {
-            mesh.vertices[v as usize * d..(v as usize + 1) * d]
-                .iter()
-                .copied()
-        })
-        .collect()
+    fn pick<const D: usize>(vertices: &[f64], kept: &[u32]) -> Vec<f64> {
+        // Rows of a constant width: copied inline, not by a memcpy call per vertex.
+        let rows: &[[f64; D]] = vertices.as_chunks().0;
+        kept.par_iter()
+            .with_min_len(1 << 12)
+            .map(|&v| rows[v as usize])
+            .collect::<Vec<[f64; D]>>()
+            .into_flattened()
+    }
+    match mesh.dim {
+        2 => pick::<2>(&mesh.vertices, kept),
+        3 => pick::<3>(&mesh.vertices, kept),
+        d => kept
+            .iter()
+            .flat_map(|&v| {
+                mesh.vertices[v as usize * d..(v as usize + 1) * d]
+                    .iter()
+                    .copied()
+            })
+            .collect(),
+    }
 }
 
 /// The mesh built from raw arrays (#V × dim vertices, #F × k faces), checked.
