@@ -158,7 +158,12 @@ fn exact_merging_keeps_the_most_important_copy() {
     // Equal positions (−0 = +0): without importance the first copy stays (its −0.0
     // sign too), with importance the most important one, then the lowest index.
     let m = tri_mesh(
-        &[[-0.0, 1.0, 0.0], [0.0, 1.0, 0.0], [2.0, 0.0, 0.0], [0.0, 1.0, -0.0]],
+        &[
+            [-0.0, 1.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [2.0, 0.0, 0.0],
+            [0.0, 1.0, -0.0],
+        ],
         &[[0, 2, 1], [2, 3, 1]],
     );
     let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
@@ -169,7 +174,10 @@ fn exact_merging_keeps_the_most_important_copy() {
     for (imp, kept) in [([0.0, 0.0, 5.0, 3.0], 3), ([0.0, 1.0, 0.0, 1.0], 1)] {
         let (out, info) = remove_duplicated_vertices(&m, 0.0, Some(&imp)).unwrap();
         assert_eq!(info.index_map, vec![0, 0, 1, 0]);
-        assert_eq!(bits(&out.vertices[..3]), bits(&m.vertices[3 * kept..3 * kept + 3]));
+        assert_eq!(
+            bits(&out.vertices[..3]),
+            bits(&m.vertices[3 * kept..3 * kept + 3])
+        );
     }
 }
 

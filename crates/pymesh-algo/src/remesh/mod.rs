@@ -109,36 +109,109 @@ impl Means {
 /// The unique edges `[min, max]` of the triangles (of the `active` ones, when
 /// given), sorted; how many face sides use each; and the edge of each side (side k
 /// of face f, from corner k to k+1, at `3f + k`; sides of inactive faces point at
-/// edge 0 and must not be read). One parallel sort of the side keys: the result
-/// does not depend on the thread count.
+/// edge 0 and must not be read).
+///
+/// A bucket sort by the smaller end, not a sort of every side: each face range (one
+/// per thread) buckets its sides' larger ends by their smaller end; each vertex then
+/// sorts its few larger ends (its edges, in order) and each side finds its edge among
+/// those of its smaller end. Every pass writes disjoint outputs, so the result does
+/// not depend on the thread count.
 pub(crate) fn side_edges(m: &Mesh, active: Option<&[bool]>) -> (Vec<[u32; 2]>, Vec<u32>, Vec<u32>) {
     use rayon::prelude::*;
     let nf = m.num_faces();
-    let mut keyed: Vec<(u64, u32)> = (0..3 * nf)
+    let n = m.num_vertices();
+    let side = |s: usize| -> Option<(u32, u32)> {
+        if active.is_some_and(|a| !a[s / 3]) {
+            return None;
+        }
+        let (f, k) = (s / 3, s % 3);
+        let (a, b) = (m.faces[3 * f + k], m.faces[3 * f + (k + 1) % 3]);
+        Some((a.min(b), a.max(b)))
+    };
+    // 1. Per face range: larger ends bucketed by smaller end (a CSR over vertices).
+    let ranges = rayon::current_num_threads().clamp(1, nf.max(1));
+    let bound = |r: usize| 3 * (r * nf / ranges);
+    let parts: Vec<(Vec<u32>, Vec<u32>)> = (0..ranges)
         .into_par_iter()
-        .filter(|s| active.is_none_or(|a| a[s / 3]))
-        .map(|s| {
-            let (f, k) = (s / 3, s % 3);
-            let (a, b) = (m.faces[3 * f + k], m.faces[3 * f + (k + 1) % 3]);
-            ((u64::from(a.min(b)) << 32) | u64::from(a.max(b)), s as u32)
+        .map(|r| {
+            let sides = bound(r)..bound(r + 1);
+            let mut start = vec![0u32; n + 1];
+            for (a, _) in sides.clone().filter_map(side) {
+                start[a as usize + 1] += 1;
+            }
+            for v in 0..n {
+                start[v + 1] += start[v];
+            }
+            let mut next = start[..n].to_vec();
+            let mut larger = vec![0u32; start[n] as usize];
+            for (a, b) in sides.filter_map(side) {
+                let at = &mut next[a as usize];
+                larger[*at as usize] = b;
+                *at += 1;
+            }
+            (start, larger)
         })
         .collect();
-    keyed.par_sort_unstable();
-    let mut edges: Vec<[u32; 2]> = Vec::new();
-    let mut uses: Vec<u32> = Vec::new();
-    let mut side_edge = vec![0u32; 3 * nf];
-    let mut last = u64::MAX;
-    for &(key, s) in &keyed {
-        if key != last {
-            edges.push([(key >> 32) as u32, key as u32]);
-            uses.push(0);
-            last = key;
-        }
-        *uses.last_mut().expect("pushed above") += 1;
-        side_edge[s as usize] = (edges.len() - 1) as u32;
+    // 2. Per vertex, its distinct larger ends in order (its edges) and their uses.
+    const CHUNK: usize = 4096;
+    let per_chunk: Vec<VertexEdges> = (0..n.div_ceil(CHUNK))
+        .into_par_iter()
+        .map(|c| {
+            let vs = c * CHUNK..((c + 1) * CHUNK).min(n);
+            let mut counts = Vec::with_capacity(vs.len());
+            let (mut edges, mut uses): (Vec<[u32; 2]>, Vec<u32>) = (Vec::new(), Vec::new());
+            let mut ends: Vec<u32> = Vec::new();
+            for v in vs {
+                ends.clear();
+                for (start, larger) in &parts {
+                    ends.extend_from_slice(&larger[start[v] as usize..start[v + 1] as usize]);
+                }
+                ends.sort_unstable();
+                let before = edges.len();
+                for &b in &ends {
+                    if edges.len() > before && edges[edges.len() - 1][1] == b {
+                        *uses.last_mut().expect("an edge was pushed") += 1;
+                    } else {
+                        edges.push([v as u32, b]);
+                        uses.push(1u32);
+                    }
+                }
+                counts.push((edges.len() - before) as u32);
+            }
+            (counts, edges, uses)
+        })
+        .collect();
+    drop(parts);
+    let mut first = Vec::with_capacity(n + 1);
+    first.push(0u32);
+    for &k in per_chunk.iter().flat_map(|c| &c.0) {
+        first.push(first[first.len() - 1] + k);
     }
+    let edges: Vec<[u32; 2]> = per_chunk.iter().flat_map(|c| c.1.iter().copied()).collect();
+    let uses: Vec<u32> = per_chunk.iter().flat_map(|c| c.2.iter().copied()).collect();
+    drop(per_chunk);
+    // 3. Each side's edge, among those of its smaller end.
+    let side_edge: Vec<u32> = (0..3 * nf)
+        .into_par_iter()
+        .with_min_len(1 << 14)
+        .map(|s| match side(s) {
+            None => 0,
+            Some((a, b)) => {
+                let lo = first[a as usize] as usize;
+                let own = &edges[lo..first[a as usize + 1] as usize];
+                (lo + own
+                    .iter()
+                    .position(|e| e[1] == b)
+                    .expect("bucketed in step 2")) as u32
+            }
+        })
+        .collect();
     (edges, uses, side_edge)
 }
+
+/// A chunk of vertices' edges in [`side_edges`]: the edge count of each vertex, the
+/// edges `[v, larger end]` in order, and the sides using each.
+type VertexEdges = (Vec<u32>, Vec<[u32; 2]>, Vec<u32>);
 
 /// Fails when `n` vertices do not fit the index type or the output cap.
 pub(crate) fn check_count(name: &'static str, what: &str, n: u64) -> Result<(), AlgoError> {
@@ -149,4 +222,71 @@ pub(crate) fn check_count(name: &'static str, what: &str, n: u64) -> Result<(), 
         ));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The definition: every side's key sorted, equal keys one edge.
+    fn reference(m: &Mesh, active: Option<&[bool]>) -> (Vec<[u32; 2]>, Vec<u32>, Vec<u32>) {
+        let nf = m.num_faces();
+        let mut keyed: Vec<([u32; 2], usize)> = (0..3 * nf)
+            .filter(|s| active.is_none_or(|a| a[s / 3]))
+            .map(|s| {
+                let (a, b) = (m.faces[s], m.faces[3 * (s / 3) + (s % 3 + 1) % 3]);
+                ([a.min(b), a.max(b)], s)
+            })
+            .collect();
+        keyed.sort();
+        let (mut edges, mut uses, mut side_edge) = (Vec::new(), Vec::new(), vec![0; 3 * nf]);
+        for (key, s) in keyed {
+            if edges.last() != Some(&key) {
+                edges.push(key);
+                uses.push(0);
+            }
+            *uses.last_mut().unwrap() += 1;
+            side_edge[s] = (edges.len() - 1) as u32;
+        }
+        (edges, uses, side_edge)
+    }
+
+    #[test]
+    fn side_edges_match_the_definition() {
+        // A random soup-like mesh over 9000 vertices (more than two vertex chunks),
+        // with repeated and reversed sides, every third face inactive in one run.
+        let mut state = 12345u64;
+        let mut next = |k: u64| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 33) % k) as u32
+        };
+        let n = 9000;
+        let mut m = Mesh::empty(3);
+        m.vertices = vec![0.0; 3 * n];
+        for _ in 0..20_000 {
+            let a = next(n as u64);
+            let b = (a + 1 + next(5)) % n as u32;
+            let c = (b + 1 + next(5)) % n as u32;
+            m.faces.extend([a, b, c]);
+        }
+        let active: Vec<bool> = (0..m.num_faces()).map(|f| f % 3 != 0).collect();
+        for threads in [1, 2, 3] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            for mask in [None, Some(&active[..])] {
+                let (e, u, se) = pool.install(|| side_edges(&m, mask));
+                let (re, ru, rse) = reference(&m, mask);
+                assert_eq!((&e, &u), (&re, &ru), "{threads} threads");
+                for s in 0..3 * m.num_faces() {
+                    if mask.is_none_or(|a| a[s / 3]) {
+                        assert_eq!(se[s], rse[s], "side {s}, {threads} threads");
+                    }
+                }
+            }
+        }
+    }
 }
