@@ -106,17 +106,32 @@ impl Means {
     }
 }
 
-/// The unique edges `[min, max]` of the triangles (of the `active` ones, when
-/// given), sorted; how many face sides use each; and the edge of each side (side k
-/// of face f, from corner k to k+1, at `3f + k`; sides of inactive faces point at
-/// edge 0 and must not be read).
+/// The unique edges of a triangle mesh and how its face sides use them (see
+/// [`side_edges`]).
+pub(crate) struct SideEdges {
+    /// The edges `[min, max]`, sorted.
+    pub edges: Vec<[u32; 2]>,
+    /// How many face sides use each edge.
+    pub uses: Vec<u32>,
+    /// The edge of each side (side k of face f, from corner k to k+1, at `3f + k`;
+    /// sides of inactive faces point at edge 0 and must not be read).
+    pub side_edge: Vec<u32>,
+    /// The edges whose smaller end is `v` are `first[v]..first[v + 1]` (#V + 1).
+    pub first: Vec<u32>,
+    /// The first two sides of each edge in side order (`u32::MAX` where there is
+    /// only one).
+    pub first_sides: Vec<[u32; 2]>,
+}
+
+/// The unique edges of the triangles (of the `active` ones, when given), their
+/// uses, and the edge of each side: a [`SideEdges`].
 ///
 /// A bucket sort by the smaller end, not a sort of every side: each face range (one
-/// per thread) buckets its sides' larger ends by their smaller end; each vertex then
-/// sorts its few larger ends (its edges, in order) and each side finds its edge among
-/// those of its smaller end. Every pass writes disjoint outputs, so the result does
-/// not depend on the thread count.
-pub(crate) fn side_edges(m: &Mesh, active: Option<&[bool]>) -> (Vec<[u32; 2]>, Vec<u32>, Vec<u32>) {
+/// per thread) buckets its sides (larger end, side) by their smaller end; each vertex
+/// then sorts its few entries (its edges, in order, each with its sides in order) and
+/// each side finds its edge among those of its smaller end. Every pass writes
+/// disjoint outputs, so the result does not depend on the thread count.
+pub(crate) fn side_edges(m: &Mesh, active: Option<&[bool]>) -> SideEdges {
     use rayon::prelude::*;
     let nf = m.num_faces();
     let n = m.num_vertices();
@@ -128,10 +143,10 @@ pub(crate) fn side_edges(m: &Mesh, active: Option<&[bool]>) -> (Vec<[u32; 2]>, V
         let (a, b) = (m.faces[3 * f + k], m.faces[3 * f + (k + 1) % 3]);
         Some((a.min(b), a.max(b)))
     };
-    // 1. Per face range: larger ends bucketed by smaller end (a CSR over vertices).
+    // 1. Per face range: (larger end, side) bucketed by smaller end (a CSR).
     let ranges = rayon::current_num_threads().clamp(1, nf.max(1));
     let bound = |r: usize| 3 * (r * nf / ranges);
-    let parts: Vec<(Vec<u32>, Vec<u32>)> = (0..ranges)
+    let parts: Vec<(Vec<u32>, Vec<u64>)> = (0..ranges)
         .into_par_iter()
         .map(|r| {
             let sides = bound(r)..bound(r + 1);
@@ -143,52 +158,75 @@ pub(crate) fn side_edges(m: &Mesh, active: Option<&[bool]>) -> (Vec<[u32; 2]>, V
                 start[v + 1] += start[v];
             }
             let mut next = start[..n].to_vec();
-            let mut larger = vec![0u32; start[n] as usize];
-            for (a, b) in sides.filter_map(side) {
-                let at = &mut next[a as usize];
-                larger[*at as usize] = b;
-                *at += 1;
+            let mut larger = vec![0u64; start[n] as usize];
+            for s in sides {
+                if let Some((a, b)) = side(s) {
+                    let at = &mut next[a as usize];
+                    larger[*at as usize] = u64::from(b) << 32 | s as u64;
+                    *at += 1;
+                }
             }
             (start, larger)
         })
         .collect();
-    // 2. Per vertex, its distinct larger ends in order (its edges) and their uses.
+    // 2. Per vertex, its distinct larger ends in order (its edges), their uses and
+    // first two sides.
     const CHUNK: usize = 4096;
     let per_chunk: Vec<VertexEdges> = (0..n.div_ceil(CHUNK))
         .into_par_iter()
         .map(|c| {
             let vs = c * CHUNK..((c + 1) * CHUNK).min(n);
-            let mut counts = Vec::with_capacity(vs.len());
-            let (mut edges, mut uses): (Vec<[u32; 2]>, Vec<u32>) = (Vec::new(), Vec::new());
-            let mut ends: Vec<u32> = Vec::new();
+            let mut out = VertexEdges {
+                counts: Vec::with_capacity(vs.len()),
+                edges: Vec::new(),
+                uses: Vec::new(),
+                first_sides: Vec::new(),
+            };
+            let mut ends: Vec<u64> = Vec::new();
             for v in vs {
                 ends.clear();
                 for (start, larger) in &parts {
                     ends.extend_from_slice(&larger[start[v] as usize..start[v + 1] as usize]);
                 }
                 ends.sort_unstable();
-                let before = edges.len();
-                for &b in &ends {
-                    if edges.len() > before && edges[edges.len() - 1][1] == b {
-                        *uses.last_mut().expect("an edge was pushed") += 1;
+                let before = out.edges.len();
+                for &x in &ends {
+                    let (b, s) = ((x >> 32) as u32, x as u32);
+                    if out.edges.len() > before && out.edges[out.edges.len() - 1][1] == b {
+                        let u = out.uses.last_mut().expect("an edge was pushed");
+                        if *u == 1 {
+                            out.first_sides.last_mut().expect("pushed with it")[1] = s;
+                        }
+                        *u += 1;
                     } else {
-                        edges.push([v as u32, b]);
-                        uses.push(1u32);
+                        out.edges.push([v as u32, b]);
+                        out.uses.push(1);
+                        out.first_sides.push([s, u32::MAX]);
                     }
                 }
-                counts.push((edges.len() - before) as u32);
+                out.counts.push((out.edges.len() - before) as u32);
             }
-            (counts, edges, uses)
+            out
         })
         .collect();
     drop(parts);
     let mut first = Vec::with_capacity(n + 1);
     first.push(0u32);
-    for &k in per_chunk.iter().flat_map(|c| &c.0) {
+    for &k in per_chunk.iter().flat_map(|c| &c.counts) {
         first.push(first[first.len() - 1] + k);
     }
-    let edges: Vec<[u32; 2]> = per_chunk.iter().flat_map(|c| c.1.iter().copied()).collect();
-    let uses: Vec<u32> = per_chunk.iter().flat_map(|c| c.2.iter().copied()).collect();
+    let edges: Vec<[u32; 2]> = per_chunk
+        .iter()
+        .flat_map(|c| c.edges.iter().copied())
+        .collect();
+    let uses: Vec<u32> = per_chunk
+        .iter()
+        .flat_map(|c| c.uses.iter().copied())
+        .collect();
+    let first_sides: Vec<[u32; 2]> = per_chunk
+        .iter()
+        .flat_map(|c| c.first_sides.iter().copied())
+        .collect();
     drop(per_chunk);
     // 3. Each side's edge, among those of its smaller end.
     let side_edge: Vec<u32> = (0..3 * nf)
@@ -206,12 +244,26 @@ pub(crate) fn side_edges(m: &Mesh, active: Option<&[bool]>) -> (Vec<[u32; 2]>, V
             }
         })
         .collect();
-    (edges, uses, side_edge)
+    SideEdges {
+        edges,
+        uses,
+        side_edge,
+        first,
+        first_sides,
+    }
 }
 
-/// A chunk of vertices' edges in [`side_edges`]: the edge count of each vertex, the
-/// edges `[v, larger end]` in order, and the sides using each.
-type VertexEdges = (Vec<u32>, Vec<[u32; 2]>, Vec<u32>);
+/// A chunk of vertices' edges in [`side_edges`].
+struct VertexEdges {
+    /// The edge count of each vertex.
+    counts: Vec<u32>,
+    /// The edges `[v, larger end]` in order.
+    edges: Vec<[u32; 2]>,
+    /// The sides using each.
+    uses: Vec<u32>,
+    /// The first two sides of each.
+    first_sides: Vec<[u32; 2]>,
+}
 
 /// Fails when `n` vertices do not fit the index type or the output cap.
 pub(crate) fn check_count(name: &'static str, what: &str, n: u64) -> Result<(), AlgoError> {
@@ -278,13 +330,21 @@ mod tests {
                 .build()
                 .unwrap();
             for mask in [None, Some(&active[..])] {
-                let (e, u, se) = pool.install(|| side_edges(&m, mask));
+                let got = pool.install(|| side_edges(&m, mask));
                 let (re, ru, rse) = reference(&m, mask);
-                assert_eq!((&e, &u), (&re, &ru), "{threads} threads");
+                assert_eq!((&got.edges, &got.uses), (&re, &ru), "{threads} threads");
+                let mut sides = vec![Vec::new(); re.len()];
                 for s in 0..3 * m.num_faces() {
                     if mask.is_none_or(|a| a[s / 3]) {
-                        assert_eq!(se[s], rse[s], "side {s}, {threads} threads");
+                        assert_eq!(got.side_edge[s], rse[s], "side {s}, {threads} threads");
+                        sides[rse[s] as usize].push(s as u32);
                     }
+                }
+                for (e, ss) in sides.iter().enumerate() {
+                    let want = [ss[0], ss.get(1).copied().unwrap_or(u32::MAX)];
+                    assert_eq!(got.first_sides[e], want, "edge {e}");
+                    let v = re[e][0] as usize;
+                    assert!((got.first[v]..got.first[v + 1]).contains(&(e as u32)));
                 }
             }
         }

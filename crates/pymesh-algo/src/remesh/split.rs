@@ -109,7 +109,9 @@ fn dist(m: &Mesh, a: u32, b: u32) -> f64 {
 /// parent, and which new faces were re-triangulated.
 type Pass = (Mesh, Vec<u32>, Vec<bool>);
 fn split_pass(m: &Mesh, active: &[bool], limit: f64) -> Result<Option<Pass>, AlgoError> {
-    let (edges, _, side_edge) = super::side_edges(m, Some(active));
+    let super::SideEdges {
+        edges, side_edge, ..
+    } = super::side_edges(m, Some(active));
     let nv = m.num_vertices();
     let d = m.dim;
     // Pieces per edge: (first new vertex, number of pieces).

@@ -97,9 +97,9 @@ pub fn subdivide(
 
 /// One 1 → 4 refinement of a triangle mesh (vertex attributes carried).
 fn refine(m: &Mesh, method: SubdivisionMethod) -> Result<Mesh, AlgoError> {
-    let (edges, uses, side_edge) = super::side_edges(m, None);
+    let se = super::side_edges(m, None);
     let nv = m.num_vertices();
-    let ne = edges.len();
+    let ne = se.edges.len();
     check_count("order", "vertices", (nv + ne) as u64)?;
     let mut faces = vec![0u32; 4 * m.faces.len()];
     faces
@@ -107,18 +107,30 @@ fn refine(m: &Mesh, method: SubdivisionMethod) -> Result<Mesh, AlgoError> {
         .zip(m.faces.par_chunks_exact(3))
         .enumerate()
         .for_each(|(fi, (out, f))| {
-            let e = |k: usize| nv as u32 + side_edge[3 * fi + k];
+            let e = |k: usize| nv as u32 + se.side_edge[3 * fi + k];
             let (a, b, c) = (f[0], f[1], f[2]);
             let (ab, bc, ca) = (e(0), e(1), e(2));
             out.copy_from_slice(&[a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca]);
         });
-    let mut means = Means::new();
-    for e in &edges {
-        means.push(e);
-    }
-    let vertices = match method {
-        SubdivisionMethod::Simple => means.extend(&m.vertices, m.dim),
-        SubdivisionMethod::Loop => loop_positions(m, &edges, &uses, &side_edge),
+    // Edge vertices are the means of their ends: Simple's positions, and every
+    // method's vertex attributes (built only when there is one to carry).
+    let means = || {
+        let mut means = Means::new();
+        for e in &se.edges {
+            means.push(e);
+        }
+        means
+    };
+    let carries = m
+        .attributes
+        .values()
+        .any(|a| a.domain == Domain::Vertex && a.rows() == nv);
+    let (vertices, means) = match method {
+        SubdivisionMethod::Simple => {
+            let means = means();
+            (means.extend(&m.vertices, m.dim), Some(means))
+        }
+        SubdivisionMethod::Loop => (loop_positions(m, &se), carries.then(means)),
     };
     let mut out = Mesh {
         dim: m.dim,
@@ -127,7 +139,9 @@ fn refine(m: &Mesh, method: SubdivisionMethod) -> Result<Mesh, AlgoError> {
         vertex_per_face: 3,
         ..Mesh::empty(m.dim)
     };
-    means.carry_vertices(m, &mut out);
+    if let Some(means) = means {
+        means.carry_vertices(m, &mut out);
+    }
     Ok(out)
 }
 
@@ -139,78 +153,114 @@ fn loop_beta(n: usize) -> f64 {
 }
 
 /// Positions of the old vertices (moved) then of the edge vertices, for Loop.
-fn loop_positions(m: &Mesh, edges: &[[u32; 2]], uses: &[u32], side_edge: &[u32]) -> Vec<f64> {
+///
+/// In parallel over vertices and edges. A vertex sums its neighbours in increasing
+/// index order (its smaller neighbours from a transpose of the sorted edges, then
+/// its larger ones), which is the order a pass over the sorted edges gives, so the
+/// result does not depend on the thread count.
+fn loop_positions(m: &Mesh, se: &super::SideEdges) -> Vec<f64> {
     let d = m.dim;
     let nv = m.num_vertices();
+    let (edges, uses) = (&se.edges, &se.uses);
     let ne = edges.len();
     let p = |i: u32| &m.vertices[i as usize * d..(i as usize + 1) * d];
-    // The vertex opposite each use of each edge (two kept, which is all a smooth edge has).
-    let mut opposite = vec![[u32::MAX; 2]; ne];
-    let mut seen = vec![0u32; ne];
-    for (fi, f) in m.face_iter().enumerate() {
-        for k in 0..3 {
-            let c = f[(k + 2) % 3];
-            let e = side_edge[3 * fi + k] as usize;
-            if (seen[e] as usize) < 2 {
-                opposite[e][seen[e] as usize] = c;
-            }
-            seen[e] += 1;
-        }
-    }
-    // Neighbour sums over all edges and over crease edges, in sorted edge order.
-    let mut valence = vec![0usize; nv];
-    let mut sum = vec![0.0; nv * d];
-    let mut creases = vec![0usize; nv];
-    let mut crease_sum = vec![0.0; nv * d];
-    for (e, &[a, b]) in edges.iter().enumerate() {
-        if a == b {
-            continue;
-        }
-        let crease = uses[e] != 2;
-        for (v, w) in [(a, b), (b, a)] {
-            let (v, pw) = (v as usize, p(w));
-            valence[v] += 1;
-            for c in 0..d {
-                sum[v * d + c] += pw[c];
-            }
-            if crease {
-                creases[v] += 1;
-                for c in 0..d {
-                    crease_sum[v * d + c] += pw[c];
+    // Edges by larger end (their smaller ends increasing), per edge range.
+    let ranges = rayon::current_num_threads().clamp(1, ne.max(1));
+    let bound = |r: usize| r * ne / ranges;
+    let by_larger: Vec<(Vec<u32>, Vec<u32>)> = (0..ranges)
+        .into_par_iter()
+        .map(|r| {
+            let es = bound(r)..bound(r + 1);
+            let mut start = vec![0u32; nv + 1];
+            for &[a, b] in &edges[es.clone()] {
+                if a != b {
+                    start[b as usize + 1] += 1;
                 }
             }
-        }
-    }
-    let mut out = Vec::with_capacity((nv + ne) * d);
-    for v in 0..nv {
-        let pv = p(v as u32);
-        let n = valence[v];
-        for c in 0..d {
-            let x = if n == 0 {
-                pv[c]
-            } else if creases[v] == 0 {
-                let beta = loop_beta(n);
-                (1.0 - n as f64 * beta) * pv[c] + beta * sum[v * d + c]
-            } else if creases[v] == 2 {
-                0.75 * pv[c] + 0.125 * crease_sum[v * d + c]
-            } else {
-                pv[c]
+            for v in 0..nv {
+                start[v + 1] += start[v];
+            }
+            let mut next = start[..nv].to_vec();
+            let mut list = vec![0u32; start[nv] as usize];
+            for e in es {
+                let [a, b] = edges[e];
+                if a != b {
+                    let at = &mut next[b as usize];
+                    list[*at as usize] = e as u32;
+                    *at += 1;
+                }
+            }
+            (start, list)
+        })
+        .collect();
+    let mut out = vec![0.0; (nv + ne) * d];
+    let (moved, inserted) = out.split_at_mut(nv * d);
+    moved
+        .par_chunks_mut(d)
+        .with_min_len(1 << 10)
+        .enumerate()
+        .for_each(|(v, o)| {
+            // Neighbour sums over all edges and over crease edges.
+            let (mut n, mut sum) = (0usize, [0.0f64; 3]);
+            let (mut creases, mut crease_sum) = (0usize, [0.0f64; 3]);
+            let mut add = |w: u32, e: usize| {
+                let pw = p(w);
+                n += 1;
+                for c in 0..d {
+                    sum[c] += pw[c];
+                }
+                if uses[e] != 2 {
+                    creases += 1;
+                    for c in 0..d {
+                        crease_sum[c] += pw[c];
+                    }
+                }
             };
-            out.push(x);
-        }
-    }
-    for (e, &[a, b]) in edges.iter().enumerate() {
-        let (pa, pb) = (p(a), p(b));
-        let smooth = uses[e] == 2 && a != b && opposite[e][1] != u32::MAX;
-        for c in 0..d {
-            let x = if smooth {
-                let (pc, pd) = (p(opposite[e][0]), p(opposite[e][1]));
-                0.375 * (pa[c] + pb[c]) + 0.125 * (pc[c] + pd[c])
-            } else {
-                (pa[c] + pb[c]) / 2.0
-            };
-            out.push(x);
-        }
-    }
+            for (start, list) in &by_larger {
+                for &e in &list[start[v] as usize..start[v + 1] as usize] {
+                    add(edges[e as usize][0], e as usize);
+                }
+            }
+            let own = se.first[v] as usize..se.first[v + 1] as usize;
+            for (e, &[a, b]) in own.clone().zip(&edges[own]) {
+                if a != b {
+                    add(b, e);
+                }
+            }
+            let pv = p(v as u32);
+            for c in 0..d {
+                o[c] = if n == 0 {
+                    pv[c]
+                } else if creases == 0 {
+                    let beta = loop_beta(n);
+                    (1.0 - n as f64 * beta) * pv[c] + beta * sum[c]
+                } else if creases == 2 {
+                    0.75 * pv[c] + 0.125 * crease_sum[c]
+                } else {
+                    pv[c]
+                };
+            }
+        });
+    // The vertex opposite a side, for the first two uses of each edge (all a smooth
+    // edge has).
+    let opposite = |s: u32| m.faces[3 * (s as usize / 3) + (s as usize % 3 + 2) % 3];
+    inserted
+        .par_chunks_mut(d)
+        .with_min_len(1 << 10)
+        .enumerate()
+        .for_each(|(e, o)| {
+            let [a, b] = edges[e];
+            let (pa, pb) = (p(a), p(b));
+            let [s0, s1] = se.first_sides[e];
+            let smooth = uses[e] == 2 && a != b && s1 != u32::MAX;
+            for c in 0..d {
+                o[c] = if smooth {
+                    let (pc, pd) = (p(opposite(s0)), p(opposite(s1)));
+                    0.375 * (pa[c] + pb[c]) + 0.125 * (pc[c] + pd[c])
+                } else {
+                    (pa[c] + pb[c]) / 2.0
+                };
+            }
+        });
     out
 }
