@@ -112,74 +112,104 @@ fn split_pass(m: &Mesh, active: &[bool], limit: f64) -> Result<Option<Pass>, Alg
     let super::SideEdges {
         edges, side_edge, ..
     } = super::side_edges(m, Some(active));
+    use rayon::prelude::*;
     let nv = m.num_vertices();
     let d = m.dim;
-    // Pieces per edge: (first new vertex, number of pieces).
+    // Pieces per edge (1: not split), then the first new vertex of each split edge.
+    let counts: Vec<u64> = edges
+        .par_iter()
+        .with_min_len(1 << 12)
+        .map(|&[a, b]| {
+            let len = dist(m, a, b);
+            if len > limit {
+                let k = (len / limit).ceil();
+                if k.is_finite() && k < 1e18 {
+                    (k as u64).max(2)
+                } else {
+                    u64::MAX
+                }
+            } else {
+                1
+            }
+        })
+        .collect();
     let mut pieces = vec![(0u32, 1u64); edges.len()];
     let mut total = nv as u64;
-    for (e, &[a, b]) in edges.iter().enumerate() {
-        let len = dist(m, a, b);
-        if len > limit {
-            let k = (len / limit).ceil();
-            let k = if k.is_finite() && k < 1e18 {
-                (k as u64).max(2)
-            } else {
-                u64::MAX
-            };
+    for (e, &k) in counts.iter().enumerate() {
+        if k > 1 {
             pieces[e] = (total.min(u32::MAX as u64) as u32, k);
             total = total.saturating_add(k - 1);
             check_count("max_edge_length", "vertices", total)?;
         }
     }
+    drop(counts);
     if total == nv as u64 {
         return Ok(None);
     }
-    // New vertices: positions and vertex attributes interpolated alike.
-    let mut params: Vec<(u32, u32, f64)> = Vec::with_capacity((total as usize) - nv);
-    for (e, &[a, b]) in edges.iter().enumerate() {
-        let k = pieces[e].1;
-        for i in 1..k {
-            params.push((a, b, i as f64 / k as f64));
-        }
-    }
+    // New vertices: positions and vertex attributes interpolated alike, in edge order.
     let lerp = |values: &[f64], w: usize| -> Vec<f64> {
-        let mut out = Vec::with_capacity(values.len() + params.len() * w);
+        let new: Vec<f64> = edges
+            .par_iter()
+            .zip(&pieces)
+            .with_min_len(1 << 12)
+            .flat_map_iter(|(&[a, b], &(_, k))| {
+                (1..k).flat_map(move |i| {
+                    let t = i as f64 / k as f64;
+                    (0..w).map(move |c| {
+                        let (x, y) = (values[a as usize * w + c], values[b as usize * w + c]);
+                        x + (y - x) * t
+                    })
+                })
+            })
+            .collect();
+        let mut out = Vec::with_capacity(values.len() + new.len());
         out.extend_from_slice(values);
-        for &(a, b, t) in &params {
-            for c in 0..w {
-                let (x, y) = (values[a as usize * w + c], values[b as usize * w + c]);
-                out.push(x + (y - x) * t);
-            }
-        }
+        out.extend_from_slice(&new);
         out
     };
     let vertices = lerp(&m.vertices, d);
     // The interior points of side u → v (side `s` of the faces), in that direction.
-    let side = |s: usize, u: u32, v: u32| -> Vec<u32> {
+    let side = |s: usize, u: u32, v: u32, pts: &mut Vec<u32>| {
         let (first, k) = pieces[side_edge[s] as usize];
-        let mut pts: Vec<u32> = (0..k.saturating_sub(1) as u32).map(|i| first + i).collect();
+        pts.clear();
+        pts.extend((0..k.saturating_sub(1) as u32).map(|i| first + i));
         if u > v {
             pts.reverse();
         }
-        pts
     };
-    let mut faces = Vec::with_capacity(m.faces.len());
-    let mut parent = Vec::with_capacity(m.num_faces());
-    let mut made = Vec::with_capacity(m.num_faces());
-    for (fi, f) in m.face_iter().enumerate() {
-        if !active[fi] || (0..3).all(|k| pieces[side_edge[3 * fi + k] as usize].1 == 1) {
-            faces.extend_from_slice(f);
-            parent.push(fi as u32);
-            made.push(false);
-            continue;
-        }
-        let sides: [Vec<u32>; 3] = std::array::from_fn(|k| side(3 * fi + k, f[k], f[(k + 1) % 3]));
-        let before = faces.len();
-        zipper(f, &sides, &vertices, d, &mut faces);
-        let n = (faces.len() - before) / 3;
-        parent.extend(std::iter::repeat_n(fi as u32, n));
-        made.extend(std::iter::repeat_n(true, n));
-    }
+    // Faces in blocks, each block's pieces in face order, the blocks concatenated.
+    const BLOCK: usize = 4096;
+    let nf = m.num_faces();
+    let blocks: Vec<(Vec<u32>, Vec<u32>, Vec<bool>)> = (0..nf.div_ceil(BLOCK))
+        .into_par_iter()
+        .map(|blk| {
+            let (mut faces, mut parent, mut made) = (Vec::new(), Vec::new(), Vec::new());
+            let mut sides: [Vec<u32>; 3] = Default::default();
+            let mut chains = (Vec::new(), Vec::new());
+            for fi in blk * BLOCK..((blk + 1) * BLOCK).min(nf) {
+                let f = &m.faces[3 * fi..3 * fi + 3];
+                if !active[fi] || (0..3).all(|k| pieces[side_edge[3 * fi + k] as usize].1 == 1) {
+                    faces.extend_from_slice(f);
+                    parent.push(fi as u32);
+                    made.push(false);
+                    continue;
+                }
+                for (k, pts) in sides.iter_mut().enumerate() {
+                    side(3 * fi + k, f[k], f[(k + 1) % 3], pts);
+                }
+                let before = faces.len();
+                zipper(f, &sides, &vertices, d, &mut faces, &mut chains);
+                let n = (faces.len() - before) / 3;
+                parent.extend(std::iter::repeat_n(fi as u32, n));
+                made.extend(std::iter::repeat_n(true, n));
+            }
+            (faces, parent, made)
+        })
+        .collect();
+    let faces: Vec<u32> = blocks.iter().flat_map(|b| b.0.iter().copied()).collect();
+    let parent: Vec<u32> = blocks.iter().flat_map(|b| b.1.iter().copied()).collect();
+    let made: Vec<bool> = blocks.iter().flat_map(|b| b.2.iter().copied()).collect();
+    drop(blocks);
     let mut out = Mesh {
         dim: d,
         vertices,
@@ -200,7 +230,15 @@ fn split_pass(m: &Mesh, active: &[bool], limit: f64) -> Result<Option<Pass>, Alg
 
 /// Triangulates face `f` whose side `k` (from `f[k]` to `f[k+1]`) carries the
 /// interior points `sides[k]` (see [`split_long_edges`]).
-fn zipper(f: &[u32], sides: &[Vec<u32>; 3], vertices: &[f64], d: usize, out: &mut Vec<u32>) {
+/// `chains` is scratch space, reused from face to face.
+fn zipper(
+    f: &[u32],
+    sides: &[Vec<u32>; 3],
+    vertices: &[f64],
+    d: usize,
+    out: &mut Vec<u32>,
+    chains: &mut (Vec<u32>, Vec<u32>),
+) {
     let p = |i: u32| &vertices[i as usize * d..(i as usize + 1) * d];
     let len2 =
         |a: u32, b: u32| -> f64 { p(a).iter().zip(p(b)).map(|(x, y)| (x - y) * (x - y)).sum() };
@@ -213,10 +251,13 @@ fn zipper(f: &[u32], sides: &[Vec<u32>; 3], vertices: &[f64], d: usize, out: &mu
         }
     }
     let (a, b, c) = (f[k], f[(k + 1) % 3], f[(k + 2) % 3]);
-    let mut chain1 = vec![a];
+    let (chain1, chain2) = chains;
+    chain1.clear();
+    chain1.push(a);
     chain1.extend_from_slice(&sides[k]);
     chain1.push(b);
-    let mut chain2 = vec![a];
+    chain2.clear();
+    chain2.push(a);
     chain2.extend(sides[(k + 2) % 3].iter().rev());
     chain2.push(c);
     chain2.extend(sides[(k + 1) % 3].iter().rev());
