@@ -176,11 +176,16 @@ pub(crate) fn side_edges(m: &Mesh, active: Option<&[bool]>) -> SideEdges {
         .into_par_iter()
         .map(|c| {
             let vs = c * CHUNK..((c + 1) * CHUNK).min(n);
+            // At most one edge per entry: sized once.
+            let most: usize = parts
+                .iter()
+                .map(|(start, _)| (start[vs.end] - start[vs.start]) as usize)
+                .sum();
             let mut out = VertexEdges {
                 counts: Vec::with_capacity(vs.len()),
-                edges: Vec::new(),
-                uses: Vec::new(),
-                first_sides: Vec::new(),
+                edges: Vec::with_capacity(most),
+                uses: Vec::with_capacity(most),
+                first_sides: Vec::with_capacity(most),
             };
             let mut ends: Vec<u64> = Vec::new();
             for v in vs {
@@ -215,18 +220,9 @@ pub(crate) fn side_edges(m: &Mesh, active: Option<&[bool]>) -> SideEdges {
     for &k in per_chunk.iter().flat_map(|c| &c.counts) {
         first.push(first[first.len() - 1] + k);
     }
-    let edges: Vec<[u32; 2]> = per_chunk
-        .iter()
-        .flat_map(|c| c.edges.iter().copied())
-        .collect();
-    let uses: Vec<u32> = per_chunk
-        .iter()
-        .flat_map(|c| c.uses.iter().copied())
-        .collect();
-    let first_sides: Vec<[u32; 2]> = per_chunk
-        .iter()
-        .flat_map(|c| c.first_sides.iter().copied())
-        .collect();
+    let edges = concat(&per_chunk, |c| &c.edges);
+    let uses = concat(&per_chunk, |c| &c.uses);
+    let first_sides = concat(&per_chunk, |c| &c.first_sides);
     drop(per_chunk);
     // 3. Each side's edge, among those of its smaller end.
     let side_edge: Vec<u32> = (0..3 * nf)
@@ -251,6 +247,27 @@ pub(crate) fn side_edges(m: &Mesh, active: Option<&[bool]>) -> SideEdges {
         first,
         first_sides,
     }
+}
+
+/// The parts `part(c)` of `chunks` back to back, copied in parallel.
+fn concat<C: Sync, T: Copy + Default + Send + Sync>(
+    chunks: &[C],
+    part: impl Fn(&C) -> &Vec<T> + Sync,
+) -> Vec<T> {
+    use rayon::prelude::*;
+    let mut out = vec![T::default(); chunks.iter().map(|c| part(c).len()).sum()];
+    let mut pieces = Vec::with_capacity(chunks.len());
+    let mut rest = &mut out[..];
+    for c in chunks {
+        let (head, tail) = rest.split_at_mut(part(c).len());
+        pieces.push(head);
+        rest = tail;
+    }
+    pieces
+        .into_par_iter()
+        .zip(chunks)
+        .for_each(|(o, c)| o.copy_from_slice(part(c)));
+    out
 }
 
 /// A chunk of vertices' edges in [`side_edges`].
