@@ -88,7 +88,11 @@ pub fn subdivide(
     if nf > 0 {
         for _ in 0..order {
             cur = refine(&cur, method)?;
-            map = (0..4 * map.len()).map(|i| map[i / 4]).collect();
+            map = (0..4 * map.len())
+                .into_par_iter()
+                .with_min_len(1 << 14)
+                .map(|i| map[i / 4])
+                .collect();
         }
     }
     carry(mesh, &mut cur, Domain::Face, &map);
