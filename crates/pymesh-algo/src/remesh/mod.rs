@@ -143,32 +143,10 @@ pub(crate) fn side_edges(m: &Mesh, active: Option<&[bool]>) -> SideEdges {
         let (a, b) = (m.faces[3 * f + k], m.faces[3 * f + (k + 1) % 3]);
         Some((a.min(b), a.max(b)))
     };
-    // 1. Per face range: (larger end, side) bucketed by smaller end (a CSR).
-    let ranges = rayon::current_num_threads().clamp(1, nf.max(1));
-    let bound = |r: usize| 3 * (r * nf / ranges);
-    let parts: Vec<(Vec<u32>, Vec<u64>)> = (0..ranges)
-        .into_par_iter()
-        .map(|r| {
-            let sides = bound(r)..bound(r + 1);
-            let mut start = vec![0u32; n + 1];
-            for (a, _) in sides.clone().filter_map(side) {
-                start[a as usize + 1] += 1;
-            }
-            for v in 0..n {
-                start[v + 1] += start[v];
-            }
-            let mut next = start[..n].to_vec();
-            let mut larger = vec![0u64; start[n] as usize];
-            for s in sides {
-                if let Some((a, b)) = side(s) {
-                    let at = &mut next[a as usize];
-                    larger[*at as usize] = u64::from(b) << 32 | s as u64;
-                    *at += 1;
-                }
-            }
-            (start, larger)
-        })
-        .collect();
+    // 1. (larger end, side) bucketed by smaller end.
+    let parts = range_buckets(n, 3 * nf, |s| {
+        side(s).map(|(a, b)| (a, u64::from(b) << 32 | s as u64))
+    });
     // 2. Per vertex, its distinct larger ends in order (its edges), their uses and
     // first two sides.
     const CHUNK: usize = 4096;
@@ -247,6 +225,42 @@ pub(crate) fn side_edges(m: &Mesh, active: Option<&[bool]>) -> SideEdges {
         first,
         first_sides,
     }
+}
+
+/// Items `0..len` bucketed by key, in parallel: one CSR per contiguous range of items
+/// (a range per thread), bucket `k` of a range holding `values[start[k]..start[k + 1]]`
+/// in item order; `item(i)` is `(key < buckets, value)`, or `None` to leave `i` out.
+/// Bucket `k` of the first range, then of the next, … lists its items in item order,
+/// whatever the number of ranges.
+pub(crate) fn range_buckets<T: Copy + Default + Send>(
+    buckets: usize,
+    len: usize,
+    item: impl Fn(usize) -> Option<(u32, T)> + Sync,
+) -> Vec<(Vec<u32>, Vec<T>)> {
+    use rayon::prelude::*;
+    let ranges = rayon::current_num_threads().clamp(1, len.max(1));
+    let bound = |r: usize| r * len / ranges;
+    (0..ranges)
+        .into_par_iter()
+        .map(|r| {
+            let items = bound(r)..bound(r + 1);
+            let mut start = vec![0u32; buckets + 1];
+            for (k, _) in items.clone().filter_map(&item) {
+                start[k as usize + 1] += 1;
+            }
+            for k in 0..buckets {
+                start[k + 1] += start[k];
+            }
+            let mut next = start[..buckets].to_vec();
+            let mut values = vec![T::default(); start[buckets] as usize];
+            for (k, v) in items.filter_map(&item) {
+                let at = &mut next[k as usize];
+                values[*at as usize] = v;
+                *at += 1;
+            }
+            (start, values)
+        })
+        .collect()
 }
 
 /// The parts `part(c)` of `chunks` back to back, copied in parallel.

@@ -168,35 +168,11 @@ fn loop_positions(m: &Mesh, se: &super::SideEdges) -> Vec<f64> {
     let (edges, uses) = (&se.edges, &se.uses);
     let ne = edges.len();
     let p = |i: u32| &m.vertices[i as usize * d..(i as usize + 1) * d];
-    // Edges by larger end (their smaller ends increasing), per edge range.
-    let ranges = rayon::current_num_threads().clamp(1, ne.max(1));
-    let bound = |r: usize| r * ne / ranges;
-    let by_larger: Vec<(Vec<u32>, Vec<u32>)> = (0..ranges)
-        .into_par_iter()
-        .map(|r| {
-            let es = bound(r)..bound(r + 1);
-            let mut start = vec![0u32; nv + 1];
-            for &[a, b] in &edges[es.clone()] {
-                if a != b {
-                    start[b as usize + 1] += 1;
-                }
-            }
-            for v in 0..nv {
-                start[v + 1] += start[v];
-            }
-            let mut next = start[..nv].to_vec();
-            let mut list = vec![0u32; start[nv] as usize];
-            for e in es {
-                let [a, b] = edges[e];
-                if a != b {
-                    let at = &mut next[b as usize];
-                    list[*at as usize] = e as u32;
-                    *at += 1;
-                }
-            }
-            (start, list)
-        })
-        .collect();
+    // Edges by larger end (their smaller ends increasing).
+    let by_larger = super::range_buckets(nv, ne, |e| {
+        let [a, b] = edges[e];
+        (a != b).then_some((b, e as u32))
+    });
     let mut out = vec![0.0; (nv + ne) * d];
     let (moved, inserted) = out.split_at_mut(nv * d);
     moved
