@@ -319,9 +319,12 @@ fn gather<const D: usize, const K: usize>(
                             }
                         }
                     }
-                    for (a, da) in diag.iter().enumerate() {
-                        for (b, &x) in da.iter().enumerate() {
-                            rows[a * m + own * d + b] = x;
+                    // An unused node has no elements, no entries and no own slot.
+                    if !u.is_empty() {
+                        for (a, da) in diag.iter().enumerate() {
+                            for (b, &x) in da.iter().enumerate() {
+                                rows[a * m + own * d + b] = x;
+                            }
                         }
                     }
                     for &j in u {

@@ -429,6 +429,56 @@ fn assembly_is_independent_of_the_thread_count() {
 }
 
 #[test]
+fn unused_vertices_get_empty_rows() {
+    // A vertex no element uses (here the last, and one in the middle): every matrix
+    // assembles, and its rows are empty where the others are those of the mesh
+    // without it.
+    for (m, unused) in [(grid2d(3), 5usize), (grid3d(2), 7)] {
+        let d = m.dim;
+        let mut holed = m.clone();
+        holed
+            .vertices
+            .splice(unused * d..unused * d, std::iter::repeat_n(0.5, d));
+        let shift = |v: &mut u32| *v += u32::from(*v as usize >= unused);
+        holed.faces.iter_mut().for_each(shift);
+        holed.voxels.iter_mut().for_each(shift);
+        holed.vertices.extend(std::iter::repeat_n(0.25, d));
+        let (el, hel) = (
+            Elements::from_mesh(&m).unwrap(),
+            Elements::from_mesh(&holed).unwrap(),
+        );
+        for t in [
+            MatrixType::Laplacian,
+            MatrixType::Mass,
+            MatrixType::LumpedMass,
+            MatrixType::GraphLaplacian,
+            MatrixType::Stiffness,
+        ] {
+            let (a, b) = (
+                assemble(&el, t, &STEEL).unwrap(),
+                assemble(&hel, t, &STEEL).unwrap(),
+            );
+            let per = if t == MatrixType::Stiffness { d } else { 1 };
+            let old = |r: usize| r - per * usize::from(r / per > unused);
+            for r in 0..b.rows {
+                let node = r / per;
+                let row: Vec<(usize, f64)> = b.row(r).collect();
+                if node == unused || node == holed.num_vertices() - 1 {
+                    assert!(
+                        row.iter().all(|&(_, v)| v == 0.0) || row.len() <= 1,
+                        "{t:?} row {r}"
+                    );
+                    continue;
+                }
+                let want: Vec<(usize, f64)> = a.row(old(r)).collect();
+                let got: Vec<(usize, f64)> = row.into_iter().map(|(c, v)| (old(c), v)).collect();
+                assert_eq!(got, want, "{t:?} row {r}");
+            }
+        }
+    }
+}
+
+#[test]
 fn errors_are_typed() {
     let mut q =
         Mesh::from_faces(2, vec![0., 0., 1., 0., 1., 1., 0., 1.], vec![0, 1, 2, 3], 4).unwrap();
