@@ -303,7 +303,9 @@ fn gather<const D: usize, const K: usize>(
                         }
                         let nodes: &[u32; K] = el.nodes[e * K..e * K + K].try_into().unwrap();
                         for (lj, &j) in nodes.iter().enumerate() {
-                            if lj == li {
+                            // Every term of the own block (an element that repeats
+                            // the node gives it more than one), in (element, lj) order.
+                            if j as usize == i {
                                 for (a, da) in diag.iter_mut().enumerate() {
                                     for (b, x) in da.iter_mut().enumerate() {
                                         *x += buf[a * kd + lj * d + b];

@@ -479,6 +479,27 @@ fn unused_vertices_get_empty_rows() {
 }
 
 #[test]
+fn elements_repeating_a_node_sum_all_their_terms() {
+    // A collapsed tet (nodes 0, 0, 1, 2) has zero volume, so its mass block is zero,
+    // and a repeated node must not hide the other elements' terms: the consistent mass
+    // of the mesh with it equals the mass without it.
+    let m = grid3d(1);
+    let mut with = m.clone();
+    with.voxels.extend([0, 0, 1, 2]);
+    let (a, b) = (
+        assemble(&Elements::from_mesh(&m).unwrap(), MatrixType::Mass, &STEEL).unwrap(),
+        assemble(
+            &Elements::from_mesh(&with).unwrap(),
+            MatrixType::Mass,
+            &STEEL,
+        )
+        .unwrap(),
+    );
+    assert_eq!(a.to_dense(), b.to_dense());
+    assert!(a.get(0, 0) > 0.0);
+}
+
+#[test]
 fn errors_are_typed() {
     let mut q =
         Mesh::from_faces(2, vec![0., 0., 1., 0., 1., 1., 0., 1.], vec![0, 1, 2, 3], 4).unwrap();
