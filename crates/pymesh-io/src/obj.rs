@@ -506,6 +506,27 @@ struct FastPart {
     lines: usize,
 }
 
+/// Keeps a `v` line of [`fast_chunk`]: the first `min(n, 3)` of its `n ≥ 2` values;
+/// `None` (left to the exact two-pass parse) when that dimension differs from the
+/// first vertex's.
+fn add_vertex(
+    dim: &mut Option<usize>,
+    verts: &mut Vec<f64>,
+    counts: &mut Counts,
+    xyz: &[f64; 3],
+    n: usize,
+) -> Option<()> {
+    let d = n.min(3);
+    if *dim.get_or_insert(d) != d {
+        return None;
+    }
+    if n > 3 {
+        counts.extra_values += 1;
+    }
+    verts.extend_from_slice(&xyz[..d]);
+    Some(())
+}
+
 /// Faces per arity: small arities in an array (a map lookup per face took a tenth
 /// of the one-pass parse), larger ones in a map.
 #[derive(Default)]
@@ -649,14 +670,7 @@ fn fast_chunk(text: &[u8]) -> Option<FastPart> {
                 && let Some((xyz, n, len)) = fast_v(rest)
                 && n >= 2
             {
-                let d = n.min(3);
-                if *p.dim.get_or_insert(d) != d {
-                    return None;
-                }
-                if n > 3 {
-                    c.extra_values += 1;
-                }
-                p.verts.extend_from_slice(&xyz[..d]);
+                add_vertex(&mut p.dim, &mut p.verts, c, &xyz, n)?;
                 c.recognised += 1;
                 lines.pos += len;
                 lines.line += 1;
@@ -698,14 +712,7 @@ fn fast_chunk(text: &[u8]) -> Option<FastPart> {
                 if n < 2 {
                     return None;
                 }
-                let d = n.min(3);
-                if *p.dim.get_or_insert(d) != d {
-                    return None;
-                }
-                if n > 3 {
-                    c.extra_values += 1;
-                }
-                p.verts.extend_from_slice(&xyz[..d]);
+                add_vertex(&mut p.dim, &mut p.verts, c, &xyz, n)?;
             }
             b"f" | b"fo" => {
                 let nv = (p.verts.len() / p.dim.unwrap_or(3)) as i64;
