@@ -291,7 +291,6 @@ fn gather<const D: usize, const K: usize>(
                     let rows = &mut vals[at..at + d * m];
                     // The node's own block gets a term from every element: summed in
                     // registers, not through memory (a chain of dependent adds).
-                    let own = mark[i] as usize;
                     let mut diag = [[0.0f64; D]; D];
                     for (e, li) in inc.of(i) {
                         if !row(e, li, &mut buf) {
@@ -323,6 +322,7 @@ fn gather<const D: usize, const K: usize>(
                     }
                     // An unused node has no elements, no entries and no own slot.
                     if !u.is_empty() {
+                        let own = mark[i] as usize;
                         for (a, da) in diag.iter().enumerate() {
                             for (b, &x) in da.iter().enumerate() {
                                 rows[a * m + own * d + b] = x;

@@ -264,7 +264,7 @@ pub(crate) fn range_buckets<T: Copy + Default + Send>(
 }
 
 /// The parts `part(c)` of `chunks` back to back, copied in parallel.
-fn concat<C: Sync, T: Copy + Default + Send + Sync>(
+pub(crate) fn concat<C: Sync, T: Copy + Default + Send + Sync>(
     chunks: &[C],
     part: impl Fn(&C) -> &Vec<T> + Sync,
 ) -> Vec<T> {

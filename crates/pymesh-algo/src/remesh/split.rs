@@ -5,6 +5,7 @@ use std::collections::{BinaryHeap, HashMap};
 
 use pymesh_core::topology::EdgeTable;
 use pymesh_core::{Attribute, Domain, Mesh};
+use rayon::prelude::*;
 
 use super::{check, check_count, surface_part};
 use crate::carry::carry;
@@ -112,7 +113,6 @@ fn split_pass(m: &Mesh, active: &[bool], limit: f64) -> Result<Option<Pass>, Alg
     let super::SideEdges {
         edges, side_edge, ..
     } = super::side_edges(m, Some(active));
-    use rayon::prelude::*;
     let nv = m.num_vertices();
     let d = m.dim;
     // Pieces per edge (1: not split), then the first new vertex of each split edge.
@@ -206,9 +206,9 @@ fn split_pass(m: &Mesh, active: &[bool], limit: f64) -> Result<Option<Pass>, Alg
             (faces, parent, made)
         })
         .collect();
-    let faces: Vec<u32> = blocks.iter().flat_map(|b| b.0.iter().copied()).collect();
-    let parent: Vec<u32> = blocks.iter().flat_map(|b| b.1.iter().copied()).collect();
-    let made: Vec<bool> = blocks.iter().flat_map(|b| b.2.iter().copied()).collect();
+    let faces = super::concat(&blocks, |b| &b.0);
+    let parent = super::concat(&blocks, |b| &b.1);
+    let made = super::concat(&blocks, |b| &b.2);
     drop(blocks);
     let mut out = Mesh {
         dim: d,
@@ -321,7 +321,6 @@ impl Ord for Length {
 /// first (ties: larger endpoint key first), in place; `map` follows the faces.
 /// A no-op when no edge is too long.
 fn bisect_long_edges(m: &mut Mesh, map: &mut Vec<u32>, limit: f64) -> Result<(), AlgoError> {
-    use rayon::prelude::*;
     let d = m.dim;
     // Usually the passes left nothing long: one parallel scan says so.
     let any_long = m
