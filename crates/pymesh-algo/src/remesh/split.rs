@@ -4,7 +4,7 @@ use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashMap};
 
 use pymesh_core::topology::EdgeTable;
-use pymesh_core::{Attribute, Domain, Mesh};
+use pymesh_core::{Domain, Mesh};
 use rayon::prelude::*;
 
 use super::{check, check_count, surface_part};
@@ -78,22 +78,46 @@ pub fn split_long_edges(mesh: &Mesh, max_edge_length: f64) -> Result<(Mesh, Vec<
     }
     let mut cur = surface_part(mesh);
     let mut map: Vec<u32> = (0..mesh.num_faces() as u32).collect();
-    // Only faces a pass re-triangulated can have a long edge in the next pass: the
-    // others' edges were all short, and an edge they share keeps its length.
+    // After a pass, only the faces it made with a long edge need the next one: the
+    // faces it kept had only short edges, and an edge keeps its length, so every
+    // long edge is on a face it made (and flagged).
     let mut active = vec![true; mesh.num_faces()];
+    let mut converged = false;
     for _ in 0..MAX_SPLIT_PASSES {
-        match split_pass(&cur, &active, max_edge_length)? {
-            None => break,
-            Some((next, parent, made)) => {
-                map = parent.iter().map(|&p| map[p as usize]).collect();
-                cur = next;
-                active = made;
+        if !active.par_iter().any(|&a| a) {
+            converged = true;
+            break;
+        }
+        match split_pass(&mut cur, &active, max_edge_length)? {
+            None => {
+                converged = true;
+                break;
+            }
+            Some((mut parent, long)) => {
+                parent.par_iter_mut().for_each(|p| *p = map[*p as usize]);
+                map = parent;
+                active = long;
             }
         }
     }
-    bisect_long_edges(&mut cur, &mut map, max_edge_length)?;
+    if !converged {
+        bisect_long_edges(&mut cur, &mut map, max_edge_length)?;
+    }
     carry(mesh, &mut cur, Domain::Face, &map);
     Ok((cur, map))
+}
+
+/// The length of `a`–`b` over the flat positions `v` of dimension `d` (as [`dist`]).
+fn dist_in(v: &[f64], d: usize, a: u32, b: u32) -> f64 {
+    let (pa, pb) = (
+        &v[a as usize * d..(a as usize + 1) * d],
+        &v[b as usize * d..(b as usize + 1) * d],
+    );
+    pa.iter()
+        .zip(pb)
+        .map(|(x, y)| (x - y) * (x - y))
+        .sum::<f64>()
+        .sqrt()
 }
 
 fn dist(m: &Mesh, a: u32, b: u32) -> f64 {
@@ -105,23 +129,28 @@ fn dist(m: &Mesh, a: u32, b: u32) -> f64 {
         .sqrt()
 }
 
-/// One pass over the `active` faces; `None` when none has an edge longer than
-/// `limit`. Returns the new mesh (vertex attributes carried), each new face's
-/// parent, and which new faces were re-triangulated.
-type Pass = (Mesh, Vec<u32>, Vec<bool>);
-fn split_pass(m: &Mesh, active: &[bool], limit: f64) -> Result<Option<Pass>, AlgoError> {
+/// One pass over the `active` faces, in place; `None` (and `m` untouched) when none
+/// has an edge longer than `limit`. The new vertices are appended (vertex attributes
+/// interpolated alike), the faces replaced; returns each new face's parent and which
+/// new faces were re-triangulated with an edge still longer than `limit` (a zipper
+/// chord).
+///
+/// Every output array is sized from counts first and filled in parallel blocks in
+/// place: fresh memory is what such a pass pays most for.
+type Pass = (Vec<u32>, Vec<bool>);
+fn split_pass(m: &mut Mesh, active: &[bool], limit: f64) -> Result<Option<Pass>, AlgoError> {
     let super::SideEdges {
         edges, side_edge, ..
     } = super::side_edges(m, Some(active));
     let nv = m.num_vertices();
     let d = m.dim;
     // Pieces per edge (1: not split), then the first new vertex of each split edge.
-    let counts: Vec<u64> = edges
+    let mut pieces: Vec<(u32, u64)> = edges
         .par_iter()
         .with_min_len(1 << 12)
         .map(|&[a, b]| {
             let len = dist(m, a, b);
-            if len > limit {
+            let k = if len > limit {
                 let k = (len / limit).ceil();
                 if k.is_finite() && k < 1e18 {
                     (k as u64).max(2)
@@ -130,44 +159,63 @@ fn split_pass(m: &Mesh, active: &[bool], limit: f64) -> Result<Option<Pass>, Alg
                 }
             } else {
                 1
-            }
+            };
+            (0, k)
         })
         .collect();
-    let mut pieces = vec![(0u32, 1u64); edges.len()];
     let mut total = nv as u64;
-    for (e, &k) in counts.iter().enumerate() {
-        if k > 1 {
-            pieces[e] = (total.min(u32::MAX as u64) as u32, k);
-            total = total.saturating_add(k - 1);
+    for p in pieces.iter_mut() {
+        if p.1 > 1 {
+            p.0 = total.min(u32::MAX as u64) as u32;
+            total = total.saturating_add(p.1 - 1);
             check_count("max_edge_length", "vertices", total)?;
         }
     }
-    drop(counts);
     if total == nv as u64 {
         return Ok(None);
     }
-    // New vertices: positions and vertex attributes interpolated alike, in edge order.
-    let lerp = |values: &[f64], w: usize| -> Vec<f64> {
-        let new: Vec<f64> = edges
-            .par_iter()
-            .zip(&pieces)
-            .with_min_len(1 << 12)
-            .flat_map_iter(|(&[a, b], &(_, k))| {
-                (1..k).flat_map(move |i| {
-                    let t = i as f64 / k as f64;
-                    (0..w).map(move |c| {
-                        let (x, y) = (values[a as usize * w + c], values[b as usize * w + c]);
-                        x + (y - x) * t
-                    })
-                })
-            })
-            .collect();
-        let mut out = Vec::with_capacity(values.len() + new.len());
-        out.extend_from_slice(values);
-        out.extend_from_slice(&new);
-        out
+    // New vertices: positions and vertex attributes interpolated alike, in edge order,
+    // appended in place (edge blocks write disjoint ranges).
+    const EDGE_BLOCK: usize = 1 << 12;
+    let block_new: Vec<usize> = pieces
+        .par_chunks(EDGE_BLOCK)
+        .map(|b| b.iter().map(|&(_, k)| (k - 1) as usize).sum())
+        .collect();
+    let lerp = |values: &mut Vec<f64>, w: usize| {
+        values.resize(total as usize * w, 0.0);
+        let (old, new) = values.split_at_mut(nv * w);
+        let old = &*old;
+        split_lengths(new, block_new.iter().map(|&n| n * w))
+            .into_par_iter()
+            .zip(
+                edges
+                    .par_chunks(EDGE_BLOCK)
+                    .zip(pieces.par_chunks(EDGE_BLOCK)),
+            )
+            .for_each(|(out, (es, ps))| {
+                let mut at = 0;
+                for (&[a, b], &(_, k)) in es.iter().zip(ps) {
+                    for i in 1..k {
+                        let t = i as f64 / k as f64;
+                        for c in 0..w {
+                            let (x, y) = (old[a as usize * w + c], old[b as usize * w + c]);
+                            out[at + c] = x + (y - x) * t;
+                        }
+                        at += w;
+                    }
+                }
+            });
     };
-    let vertices = lerp(&m.vertices, d);
+    lerp(&mut m.vertices, d);
+    // Face attributes would no longer match the faces (the caller carries them from
+    // the input); vertex attributes are interpolated like the positions.
+    m.attributes
+        .retain(|_, a| a.domain == Domain::Vertex && a.rows() == nv);
+    for a in m.attributes.values_mut() {
+        let w = a.width;
+        lerp(&mut a.values, w);
+    }
+    let vertices = &m.vertices;
     // The interior points of side u → v (side `s` of the faces), in that direction.
     let side = |s: usize, u: u32, v: u32, pts: &mut Vec<u32>| {
         let (first, k) = pieces[side_edge[s] as usize];
@@ -177,55 +225,79 @@ fn split_pass(m: &Mesh, active: &[bool], limit: f64) -> Result<Option<Pass>, Alg
             pts.reverse();
         }
     };
-    // Faces in blocks, each block's pieces in face order, the blocks concatenated.
-    const BLOCK: usize = 4096;
+    let faces = &m.faces;
     let nf = m.num_faces();
-    let blocks: Vec<(Vec<u32>, Vec<u32>, Vec<bool>)> = (0..nf.div_ceil(BLOCK))
+    // A kept face stays one triangle; a split polygon of 3 + s corners becomes 1 + s.
+    let split = |fi: usize| -> Option<usize> {
+        if !active[fi] {
+            return None;
+        }
+        let s: u64 = (0..3)
+            .map(|k| pieces[side_edge[3 * fi + k] as usize].1 - 1)
+            .sum();
+        (s > 0).then_some(s as usize)
+    };
+    // Faces in blocks, each block's pieces in face order, written in place.
+    const BLOCK: usize = 4096;
+    let block_faces: Vec<usize> = (0..nf.div_ceil(BLOCK))
         .into_par_iter()
         .map(|blk| {
-            let (mut faces, mut parent, mut made) = (Vec::new(), Vec::new(), Vec::new());
+            (blk * BLOCK..((blk + 1) * BLOCK).min(nf))
+                .map(|fi| 1 + split(fi).unwrap_or(0))
+                .sum()
+        })
+        .collect();
+    let out_faces: usize = block_faces.iter().sum();
+    check_count("max_edge_length", "faces", out_faces as u64)?;
+    let mut new_faces = vec![0u32; 3 * out_faces];
+    let mut parent = vec![0u32; out_faces];
+    let mut long = vec![false; out_faces];
+    split_lengths(&mut new_faces, block_faces.iter().map(|&n| 3 * n))
+        .into_par_iter()
+        .zip(split_lengths(&mut parent, block_faces.iter().copied()))
+        .zip(split_lengths(&mut long, block_faces.iter().copied()))
+        .enumerate()
+        .for_each(|(blk, ((fs, ps), ls))| {
             let mut sides: [Vec<u32>; 3] = Default::default();
             let mut chains = (Vec::new(), Vec::new());
+            let mut tris = Vec::new();
+            let mut at = 0;
             for fi in blk * BLOCK..((blk + 1) * BLOCK).min(nf) {
-                let f = &m.faces[3 * fi..3 * fi + 3];
-                if !active[fi] || (0..3).all(|k| pieces[side_edge[3 * fi + k] as usize].1 == 1) {
-                    faces.extend_from_slice(f);
-                    parent.push(fi as u32);
-                    made.push(false);
+                let f = &faces[3 * fi..3 * fi + 3];
+                if split(fi).is_none() {
+                    fs[3 * at..3 * at + 3].copy_from_slice(f);
+                    ps[at] = fi as u32;
+                    at += 1;
                     continue;
                 }
                 for (k, pts) in sides.iter_mut().enumerate() {
                     side(3 * fi + k, f[k], f[(k + 1) % 3], pts);
                 }
-                let before = faces.len();
-                zipper(f, &sides, &vertices, d, &mut faces, &mut chains);
-                let n = (faces.len() - before) / 3;
-                parent.extend(std::iter::repeat_n(fi as u32, n));
-                made.extend(std::iter::repeat_n(true, n));
+                tris.clear();
+                zipper(f, &sides, vertices, d, &mut tris, &mut chains);
+                let n = tris.len() / 3;
+                fs[3 * at..3 * (at + n)].copy_from_slice(&tris);
+                ps[at..at + n].fill(fi as u32);
+                for (l, t) in ls[at..at + n].iter_mut().zip(tris.chunks_exact(3)) {
+                    *l = (0..3).any(|k| dist_in(vertices, d, t[k], t[(k + 1) % 3]) > limit);
+                }
+                at += n;
             }
-            (faces, parent, made)
-        })
-        .collect();
-    let faces = super::concat(&blocks, |b| &b.0);
-    let parent = super::concat(&blocks, |b| &b.1);
-    let made = super::concat(&blocks, |b| &b.2);
-    drop(blocks);
-    let mut out = Mesh {
-        dim: d,
-        vertices,
-        faces,
-        vertex_per_face: 3,
-        ..Mesh::empty(d)
-    };
-    for (name, a) in &m.attributes {
-        if a.domain == Domain::Vertex && a.rows() == nv {
-            out.attributes.insert(
-                name.clone(),
-                Attribute::new(Domain::Vertex, a.width, lerp(&a.values, a.width)),
-            );
-        }
+            debug_assert_eq!(at, ps.len());
+        });
+    m.faces = new_faces;
+    Ok(Some((parent, long)))
+}
+
+/// Splits `v` into consecutive mutable slices of the given lengths.
+fn split_lengths<T>(mut v: &mut [T], lens: impl Iterator<Item = usize>) -> Vec<&mut [T]> {
+    let mut out = Vec::new();
+    for n in lens {
+        let (a, b) = std::mem::take(&mut v).split_at_mut(n);
+        out.push(a);
+        v = b;
     }
-    Ok(Some((out, parent, made)))
+    out
 }
 
 /// Triangulates face `f` whose side `k` (from `f[k]` to `f[k+1]`) carries the
