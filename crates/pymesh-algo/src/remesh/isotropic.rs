@@ -1057,12 +1057,18 @@ impl Remesher {
     // ----------------------------------------------------------------- smooth
 
     /// Tangential smoothing then projection, every vertex from the old positions.
+    /// Each vertex's move depends only on the old positions, so the vertices go in
+    /// Morton order: consecutive projections then walk the same tree nodes, which
+    /// stay in cache (in index order, the vertices that splits appended are far from
+    /// their index neighbours). The result is the same in any order.
     fn smooth(&mut self, tree: &AabbTree, ftree: &AabbTree, project: bool) {
-        let moved: Vec<(P3, u32, u32)> = (0..self.pos.len() as u32)
-            .into_par_iter()
-            .map(|v| self.smoothed(v, tree, ftree, project))
+        let order = crate::spatial::bvh::morton_order(&self.pos);
+        let moved: Vec<(P3, u32, u32)> = order
+            .par_iter()
+            .map(|&v| self.smoothed(v, tree, ftree, project))
             .collect();
-        for (v, (p, s, l)) in moved.into_iter().enumerate() {
+        for (&v, (p, s, l)) in order.iter().zip(moved) {
+            let v = v as usize;
             self.pos[v] = p;
             self.shint[v] = s;
             self.lhint[v] = l;
