@@ -3,6 +3,7 @@
 //! The binary only parses arguments, plans I/O, calls the libraries and reports;
 //! no geometry lives here.
 
+mod alloc;
 mod cli;
 mod cli_boolean;
 mod cli_cleanup;
@@ -27,6 +28,7 @@ pub enum Status {
 }
 
 fn main() -> ExitCode {
+    alloc::tune();
     let cli = match cli::parse() {
         Ok(cli) => cli,
         Err(code) => return code,
