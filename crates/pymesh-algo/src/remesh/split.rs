@@ -107,7 +107,7 @@ pub fn split_long_edges(mesh: &Mesh, max_edge_length: f64) -> Result<(Mesh, Vec<
     Ok((cur, map))
 }
 
-/// The length of `a`–`b` over the flat positions `v` of dimension `d` (as [`dist`]).
+/// The length of `a`–`b` over the flat positions `v` of dimension `d`.
 fn dist_in(v: &[f64], d: usize, a: u32, b: u32) -> f64 {
     let (pa, pb) = (
         &v[a as usize * d..(a as usize + 1) * d],
@@ -121,12 +121,7 @@ fn dist_in(v: &[f64], d: usize, a: u32, b: u32) -> f64 {
 }
 
 fn dist(m: &Mesh, a: u32, b: u32) -> f64 {
-    let (pa, pb) = (m.vertex(a as usize), m.vertex(b as usize));
-    pa.iter()
-        .zip(pb)
-        .map(|(x, y)| (x - y) * (x - y))
-        .sum::<f64>()
-        .sqrt()
+    dist_in(&m.vertices, m.dim, a, b)
 }
 
 /// One pass over the `active` faces, in place; `None` (and `m` untouched) when none
