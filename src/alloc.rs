@@ -12,7 +12,7 @@
 //! blocks below 32 MiB (glibc's largest threshold) from the heap, and the heap
 //! never trimmed: freed memory is reused, not faulted in again.
 //!
-//! This is the second module that uses `unsafe` (calls into the C library).
+//! With `mapped`, one of the two modules that use `unsafe` (calls into the C library).
 #![allow(unsafe_code)]
 
 /// Sets glibc's malloc up as the module doc says. Call once, first thing in `main`,

@@ -2,8 +2,8 @@
 //!
 //! Copying a file into a fresh buffer costs a page fault per 4 KiB of the buffer; on a
 //! 50 MB mesh that is 30-50 ms, more than the parse itself. A read-only private map
-//! shares the page cache instead (~9 ms for the same file). This is the one module
-//! that uses `unsafe`.
+//! shares the page cache instead (~9 ms for the same file). With `alloc`, one of
+//! the two modules that use `unsafe`.
 //!
 //! The caveat of every mapped reader (ripgrep's too): if another process truncates
 //! the file while it is being read, the process gets SIGBUS, and if it rewrites it

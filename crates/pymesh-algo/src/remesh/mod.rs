@@ -270,17 +270,25 @@ pub(crate) fn concat<C: Sync, T: Copy + Default + Send + Sync>(
 ) -> Vec<T> {
     use rayon::prelude::*;
     let mut out = vec![T::default(); chunks.iter().map(|c| part(c).len()).sum()];
-    let mut pieces = Vec::with_capacity(chunks.len());
-    let mut rest = &mut out[..];
-    for c in chunks {
-        let (head, tail) = rest.split_at_mut(part(c).len());
-        pieces.push(head);
-        rest = tail;
-    }
-    pieces
+    split_lengths(&mut out, chunks.iter().map(|c| part(c).len()))
         .into_par_iter()
         .zip(chunks)
         .for_each(|(o, c)| o.copy_from_slice(part(c)));
+    out
+}
+
+/// Splits `v` into consecutive mutable slices of the given lengths (for parallel
+/// writers of disjoint, counted ranges).
+pub(crate) fn split_lengths<T>(
+    mut v: &mut [T],
+    lens: impl Iterator<Item = usize>,
+) -> Vec<&mut [T]> {
+    let mut out = Vec::new();
+    for n in lens {
+        let (a, b) = std::mem::take(&mut v).split_at_mut(n);
+        out.push(a);
+        v = b;
+    }
     out
 }
 

@@ -7,7 +7,7 @@ use pymesh_core::topology::EdgeTable;
 use pymesh_core::{Domain, Mesh};
 use rayon::prelude::*;
 
-use super::{check, check_count, surface_part};
+use super::{check, check_count, split_lengths, surface_part};
 use crate::carry::carry;
 use crate::{AlgoError, invalid};
 
@@ -282,17 +282,6 @@ fn split_pass(m: &mut Mesh, active: &[bool], limit: f64) -> Result<Option<Pass>,
         });
     m.faces = new_faces;
     Ok(Some((parent, long)))
-}
-
-/// Splits `v` into consecutive mutable slices of the given lengths.
-fn split_lengths<T>(mut v: &mut [T], lens: impl Iterator<Item = usize>) -> Vec<&mut [T]> {
-    let mut out = Vec::new();
-    for n in lens {
-        let (a, b) = std::mem::take(&mut v).split_at_mut(n);
-        out.push(a);
-        v = b;
-    }
-    out
 }
 
 /// Triangulates face `f` whose side `k` (from `f[k]` to `f[k+1]`) carries the

@@ -478,22 +478,44 @@ impl Bvh {
         let order = morton_order(points);
         let sorted: Vec<Option<ClosestPoint>> = order
             .par_chunks(QUERY_CHUNK)
-            .flat_map_iter(|chunk| {
-                let mut hint = NONE;
-                chunk.iter().map(move |&i| {
-                    let r = self.query(points[i as usize], hint);
-                    if let Some(c) = r {
-                        hint = c.face;
-                    }
-                    r
-                })
-            })
+            .flat_map_iter(|chunk| self.chained(points, chunk))
             .collect();
         let mut out = vec![None; points.len()];
         for (k, &i) in order.iter().enumerate() {
             out[i as usize] = sorted[k];
         }
         out
+    }
+
+    /// The largest squared distance from `points` to the triangles, batched as
+    /// [`Bvh::closest_points`] without storing the answers (0 without points; points
+    /// with a non-finite coordinate, or an empty tree, count for nothing).
+    pub fn farthest_squared_distance(&self, points: &[[f64; 3]]) -> f64 {
+        morton_order(points)
+            .par_chunks(QUERY_CHUNK)
+            .map(|chunk| {
+                self.chained(points, chunk)
+                    .flatten()
+                    .fold(0.0f64, |m, c| m.max(c.squared_distance))
+            })
+            .reduce(|| 0.0, f64::max)
+    }
+
+    /// The answers for `points[i]`, `i` in `chunk`, each query starting from the
+    /// previous answer's face.
+    fn chained<'a>(
+        &'a self,
+        points: &'a [[f64; 3]],
+        chunk: &'a [u32],
+    ) -> impl Iterator<Item = Option<ClosestPoint>> + 'a {
+        let mut hint = NONE;
+        chunk.iter().map(move |&i| {
+            let r = self.query(points[i as usize], hint);
+            if let Some(c) = r {
+                hint = c.face;
+            }
+            r
+        })
     }
 
     fn query(&self, p: [f64; 3], hint: u32) -> Option<ClosestPoint> {

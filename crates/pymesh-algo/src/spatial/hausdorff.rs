@@ -9,13 +9,8 @@ use crate::AlgoError;
 
 /// Largest distance from a vertex of `from` to the surface `to` (0 when `from` has
 /// no vertex; ∞ when `to` has no face; a non-finite vertex counts for nothing).
-///
-/// The vertices go in Morton order, in fixed chunks, each query starting from the
-/// previous one's face: that first distance prunes most of the tree, and the nodes
-/// neighbouring queries visit stay in cache. Queries are exact whatever their
-/// start, so the result depends neither on the order nor on the thread count.
+/// The queries are batched in Morton order ([`AabbTree::farthest_squared_distance`]).
 fn one_sided(from: &Mesh, to: &AabbTree) -> f64 {
-    const CHUNK: usize = 256;
     let d = from.dim;
     let points: Vec<[f64; 3]> = from
         .vertices
@@ -28,22 +23,7 @@ fn one_sided(from: &Mesh, to: &AabbTree) -> f64 {
     if to.is_empty() {
         return f64::INFINITY;
     }
-    let order = super::bvh::morton_order(&points);
-    order
-        .par_chunks(CHUNK)
-        .map(|chunk| {
-            let mut hint = u32::MAX;
-            let mut worst = 0.0f64;
-            for &i in chunk {
-                if let Some(c) = to.closest_point_with_hint(points[i as usize], hint) {
-                    hint = c.face;
-                    worst = worst.max(c.squared_distance);
-                }
-            }
-            worst
-        })
-        .reduce(|| 0.0, f64::max)
-        .sqrt()
+    to.farthest_squared_distance(&points).sqrt()
 }
 
 /// The symmetric vertex-sampled Hausdorff distance between the surfaces of `a`
